@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.16)
+project(Quad_mesh_structure VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# CTest first: CGAL's CMake declares BUILD_TESTING OFF otherwise.
+include(CTest)
+find_package(CGAL 5.5 REQUIRED)
+include(CGAL_Eigen3_support)
+find_package(Boost REQUIRED COMPONENTS graph)
+
+option(QMS_BUILD_TOOLS "Build the quad_mesh_structure command-line tool" ON)
+option(QMS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(QMS_BUILD_EXAMPLES "Build the examples" ON)
+set(QMS_SHARED_MESHES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/meshes"
+    CACHE PATH "Folder with the shared real quad meshes used by tests and benchmarks")
+
+# The header-only package target.
+add_library(Quad_mesh_structure INTERFACE)
+add_library(CGAL::Quad_mesh_structure ALIAS Quad_mesh_structure)
+target_include_directories(Quad_mesh_structure INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(Quad_mesh_structure INTERFACE cxx_std_17)
+target_link_libraries(Quad_mesh_structure INTERFACE CGAL::CGAL)
+if(TARGET CGAL::Eigen3_support)
+  target_link_libraries(Quad_mesh_structure INTERFACE CGAL::Eigen3_support)
+endif()
+
+if(QMS_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
+if(QMS_BUILD_EXAMPLES)
+  add_subdirectory(examples/Quad_mesh_structure)
+endif()
+if(BUILD_TESTING)
+  add_subdirectory(test/Quad_mesh_structure)
+endif()
+if(QMS_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_subdirectory(benchmark/Quad_mesh_structure)
+  endif()
+endif()
+
+# Installation with a CMake package config, so outside projects can
+# find_package(Quad_mesh_structure) and link CGAL::Quad_mesh_structure.
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/CGAL DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS Quad_mesh_structure EXPORT Quad_mesh_structureTargets)
+install(EXPORT Quad_mesh_structureTargets NAMESPACE CGAL::
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Quad_mesh_structure)
+configure_package_config_file(cmake/Quad_mesh_structureConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/Quad_mesh_structureConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Quad_mesh_structure)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/Quad_mesh_structureConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/Quad_mesh_structureConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/Quad_mesh_structureConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Quad_mesh_structure)
+if(QMS_BUILD_TOOLS)
+  install(TARGETS quad_mesh_structure RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

@@ -1,0 +1,12 @@
+# One Google Benchmark program per bench_*.cpp. CI builds them and runs each once on a small
+# input (the "smoke" tests below) so they do not rot; no test asserts a time.
+file(GLOB QMS_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${QMS_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE CGAL::Quad_mesh_structure benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE QMS_SHARED_MESHES_DIR="${QMS_SHARED_MESHES_DIR}")
+  if(BUILD_TESTING)
+    add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_filter=Smoke --benchmark_min_time=0.001)
+  endif()
+endforeach()

@@ -1,0 +1,10 @@
+# Every example is also a test: it runs on a generated mesh (or a shared one given as argument).
+file(GLOB QMS_EXAMPLE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src ${QMS_EXAMPLE_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE CGAL::Quad_mesh_structure)
+  if(BUILD_TESTING)
+    add_test(NAME example_${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
+endforeach()

@@ -1,0 +1,13 @@
+# One executable per test_*.cpp (few translation units: CGAL headers compile slowly).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB QMS_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${QMS_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE CGAL::Quad_mesh_structure GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    QMS_SHARED_MESHES_DIR="${QMS_SHARED_MESHES_DIR}"
+    QMS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+endforeach()

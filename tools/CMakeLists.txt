@@ -1,0 +1,2 @@
+add_executable(quad_mesh_structure quad_mesh_structure.cpp)
+target_link_libraries(quad_mesh_structure PRIVATE CGAL::Quad_mesh_structure)
