@@ -40,6 +40,10 @@ if(QMS_BUILD_EXAMPLES)
 endif()
 if(BUILD_TESTING)
   add_subdirectory(test/Quad_mesh_structure)
+  add_test(NAME consumer_project
+           COMMAND ${CMAKE_COMMAND} -DBIN=${CMAKE_BINARY_DIR} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/test_consumer.cmake)
+  set_tests_properties(consumer_project PROPERTIES TIMEOUT 600)
 endif()
 if(QMS_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)

@@ -9,5 +9,10 @@ foreach(src ${QMS_TEST_SOURCES})
   target_compile_definitions(${name} PRIVATE
     QMS_SHARED_MESHES_DIR="${QMS_SHARED_MESHES_DIR}"
     QMS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  if(TARGET quad_mesh_structure)
+    # End-to-end tests run the command-line tool as a user would.
+    target_compile_definitions(${name} PRIVATE QMS_CLI_PATH="$<TARGET_FILE:quad_mesh_structure>")
+    add_dependencies(${name} quad_mesh_structure)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
 endforeach()

@@ -27,7 +27,8 @@ struct Base_complex_statistics
 {
   std::size_t number_of_patches = 0;            ///< face components once the cuts are removed
   std::size_t number_of_separatrix_edges = 0;   ///< edges on separatrices or the boundary
-  std::size_t number_of_feature_edges = 0;      ///< feature edges that are not separatrices
+  std::size_t number_of_feature_edges = 0;      ///< feature edges (separatrices or not)
+  std::size_t number_of_feature_edges_off_separatrices = 0; ///< feature edges that no separatrix covers
   std::size_t number_of_base_complex_vertices = 0; ///< singular vertices and cut-line corners
   std::size_t number_of_singular_vertices = 0;
 };
@@ -134,8 +135,10 @@ Base_complex_statistics compute_base_complex(const FaceGraph& g,
   Base_complex_statistics stats;
   stats.number_of_separatrix_edges = trace_separatrices(g, edge_is_separatrix);
   for(auto e : edges(g))
-    if(get(is_feature, e) && !get(edge_is_separatrix, e))
+    if(get(is_feature, e)) {
       ++stats.number_of_feature_edges;
+      stats.number_of_feature_edges_off_separatrices += get(edge_is_separatrix, e) ? 0 : 1;
+    }
   auto is_cut = [&](edge_descriptor e) { return get(edge_is_separatrix, e) || get(is_feature, e); };
 
   // Patches: face components across uncut edges, numbered in face order (deterministic).
