@@ -11,6 +11,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 # CTest first: CGAL's CMake declares BUILD_TESTING OFF otherwise.
 include(CTest)
 find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED)
 include(CGAL_Eigen3_support)
 find_package(Boost REQUIRED COMPONENTS graph)
 
@@ -27,10 +28,7 @@ target_include_directories(Quad_mesh_structure INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_compile_features(Quad_mesh_structure INTERFACE cxx_std_17)
-target_link_libraries(Quad_mesh_structure INTERFACE CGAL::CGAL)
-if(TARGET CGAL::Eigen3_support)
-  target_link_libraries(Quad_mesh_structure INTERFACE CGAL::Eigen3_support)
-endif()
+target_link_libraries(Quad_mesh_structure INTERFACE CGAL::CGAL CGAL::Eigen3_support)
 
 if(QMS_BUILD_TOOLS)
   add_subdirectory(tools)
