@@ -22,6 +22,7 @@
 namespace CGAL {
 namespace Quad_mesh_structure {
 
+/// \ingroup PkgQuadMeshStructureBaseComplexRef
 /// Figures of a base complex computed by `compute_base_complex()`.
 struct Base_complex_statistics
 {
@@ -30,6 +31,7 @@ struct Base_complex_statistics
   std::size_t number_of_feature_edges = 0;      ///< feature edges (separatrices or not)
   std::size_t number_of_feature_edges_off_separatrices = 0; ///< feature edges that no separatrix covers
   std::size_t number_of_base_complex_vertices = 0; ///< singular vertices and cut-line corners
+  /// singular vertices of the mesh (see `is_singular_vertex()`)
   std::size_t number_of_singular_vertices = 0;
 };
 
@@ -70,12 +72,20 @@ bool is_corner(typename boost::graph_traits<FaceGraph>::vertex_descriptor v, con
 
 } // namespace internal
 
+/// \ingroup PkgQuadMeshStructureBaseComplexRef
 /// Marks in `edge_is_separatrix` every edge of the base complex: the separatrices traced
 /// from all singular vertices, and the boundary edges. Every other edge is set to `false`.
 /// Runs in time linear in the mesh size. Returns the number of marked edges.
 ///
+/// A separatrix leaves a singular vertex along each of its edges and goes straight on
+/// through regular interior vertices until it reaches a singular vertex or the boundary, or
+/// joins an edge that is already marked.
+///
 /// \tparam FaceGraph a model of `FaceListGraph` whose faces are quadrilaterals
-/// \tparam EdgeIsSeparatrixMap a read/write property map, edge_descriptor -> bool
+/// \tparam EdgeIsSeparatrixMap a model of `ReadWritePropertyMap` with `edge_descriptor` as
+///   key type and `bool` as value type
+/// \param g the quad mesh
+/// \param edge_is_separatrix the property map that receives the result
 template <class FaceGraph, class EdgeIsSeparatrixMap>
 std::size_t trace_separatrices(const FaceGraph& g, EdgeIsSeparatrixMap edge_is_separatrix)
 {
@@ -105,9 +115,26 @@ std::size_t trace_separatrices(const FaceGraph& g, EdgeIsSeparatrixMap edge_is_s
   return n;
 }
 
+/// \ingroup PkgQuadMeshStructureBaseComplexRef
 /// Computes the base complex: marks its edges in `edge_is_separatrix` (see
 /// `trace_separatrices()`) and writes into `face_patch_id` the index of the patch of every
 /// face, patches numbered 0, 1, ... in the order of their first face.
+///
+/// The patches are the face components left when the mesh is cut along the separatrices,
+/// the boundary and the feature edges. Their number is the paper's measure of structure
+/// quality ("#F in BC" in its Table 1).
+///
+/// \tparam FaceGraph a model of `FaceListGraph` whose faces are quadrilaterals
+/// \tparam EdgeIsSeparatrixMap a model of `ReadWritePropertyMap` with `edge_descriptor` as
+///   key type and `bool` as value type
+/// \tparam FacePatchIdMap a model of `ReadWritePropertyMap` with `face_descriptor` as key
+///   type and `std::size_t` as value type
+/// \tparam NamedParameters a sequence of named parameters
+/// \param g the quad mesh
+/// \param edge_is_separatrix receives `true` for the separatrix and boundary edges (feature
+///   edges are not written into it)
+/// \param face_patch_id receives the patch index of every face
+/// \param np optional named parameters among the ones listed below
 ///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{edge_is_feature_map}
@@ -174,8 +201,16 @@ Base_complex_statistics compute_base_complex(const FaceGraph& g,
   return stats;
 }
 
+/// \ingroup PkgQuadMeshStructureBaseComplexRef
 /// `true` for the base-complex vertices: singular vertices and the vertices where cut
 /// lines (separatrices, boundary, features; `true` in `is_cut`) meet or bend.
+///
+/// \tparam FaceGraph a model of `FaceGraph`
+/// \tparam EdgeIsCutMap a model of `ReadablePropertyMap` with `edge_descriptor` as key type
+///   and a value type convertible to `bool`
+/// \param v a vertex of `g`
+/// \param g the quad mesh
+/// \param is_cut `true` for the edges that bound patches
 template <class FaceGraph, class EdgeIsCutMap>
 bool is_base_complex_vertex(typename boost::graph_traits<FaceGraph>::vertex_descriptor v,
                             const FaceGraph& g, EdgeIsCutMap is_cut)
@@ -183,6 +218,7 @@ bool is_base_complex_vertex(typename boost::graph_traits<FaceGraph>::vertex_desc
   return internal::is_corner(v, g, [&](auto e) { return bool(get(is_cut, e)); });
 }
 
+/// \ingroup PkgQuadMeshStructureBaseComplexRef
 /// Result of `extract_base_complex_polygons()`.
 struct Base_complex_layout
 {
@@ -195,6 +231,28 @@ struct Base_complex_layout
 /// the input). Patches that are not topological disks with at least three corners (a
 /// torus without singularities, an annulus between two helices) have no such polygon
 /// and are counted as skipped. Uses the cut edges and patch ids of `compute_base_complex()`.
+///
+/// The result is the coarse layout of the paper's Section 2.2. On a closed mesh without
+/// feature edges whose patches are all disks every polygon is a quadrilateral, and the soup
+/// is the base complex as a quad mesh whose vertices are the base-complex vertices.
+///
+/// \tparam FaceGraph a model of `FaceListGraph` with internal vertex and halfedge indices
+/// \tparam EdgeIsCutMap a model of `ReadablePropertyMap` with `edge_descriptor` as key type
+///   and a value type convertible to `bool`
+/// \tparam FacePatchIdMap a model of `ReadablePropertyMap` with `face_descriptor` as key type
+///   and an integer value type
+/// \tparam VertexPointMap a model of `ReadablePropertyMap` with `vertex_descriptor` as key
+///   type and `Point` as value type
+/// \tparam Point the point type of the output soup
+/// \tparam Polygon a container of `std::size_t` with `push_back()`, e.g.
+///   `std::vector<std::size_t>`
+/// \param g the quad mesh
+/// \param is_cut `true` for the edges that bound patches: the separatrices, and the feature
+///   edges if `compute_base_complex()` was given some
+/// \param face_patch_id the patch ids written by `compute_base_complex()`
+/// \param vpm the vertex positions, e.g. `get(CGAL::vertex_point, g)`
+/// \param points receives the corners of the polygons (appended)
+/// \param polygons receives one polygon per disk-shaped patch, indices into `points` (appended)
 template <class FaceGraph, class EdgeIsCutMap, class FacePatchIdMap, class VertexPointMap,
           class Point, class Polygon>
 Base_complex_layout extract_base_complex_polygons(const FaceGraph& g, EdgeIsCutMap is_cut,

@@ -13,10 +13,26 @@
 namespace CGAL {
 namespace Quad_mesh_structure {
 
-/// The three ways a dual parametric line or dual path may leave a quad.
+/// \enum Turn
+/// \ingroup PkgQuadMeshStructureDualRef
+/// The three ways a dual parametric line or dual path may leave a quad it entered: through
+/// the opposite edge (`straight`), or through the edge on the walker's left or right.
+///
+/// \var Turn::straight
+/// leave through the edge opposite to the entered one (a step along a dual parametric line)
+/// \var Turn::left
+/// leave through the edge on the left of the walker (a side step to the left)
+/// \var Turn::right
+/// leave through the edge on the right of the walker (a side step to the right)
 enum class Turn { straight = 0, left = 1, right = 2 };
 
-/// The face a walker on dual halfedge `h` enters; null face if `h` is on the boundary.
+/// \ingroup PkgQuadMeshStructureDualRef
+/// The face a walker on dual halfedge `h` enters, `face(opposite(h, g), g)`; the null face if
+/// `h` leads onto the boundary.
+///
+/// \tparam FaceGraph a model of `FaceGraph`
+/// \param h a halfedge of `g`, seen as the dual halfedge leaving `face(h, g)`
+/// \param g the quad mesh
 template <class FaceGraph>
 typename boost::graph_traits<FaceGraph>::face_descriptor
 entered_face(typename boost::graph_traits<FaceGraph>::halfedge_descriptor h, const FaceGraph& g)
@@ -24,8 +40,18 @@ entered_face(typename boost::graph_traits<FaceGraph>::halfedge_descriptor h, con
   return face(opposite(h, g), g);
 }
 
+/// \ingroup PkgQuadMeshStructureDualRef
 /// The dual halfedge that continues `h` through the entered quad with `turn`, or the
 /// null halfedge when `h` leads onto the boundary (nothing to enter).
+///
+/// If the entered quad is `B = [L, R, R', L']` (`L` and `R` the left and right vertices of `h`),
+/// `Turn::straight` returns the halfedge `R' -> L'`, `Turn::left` the halfedge `L' -> L` and
+/// `Turn::right` the halfedge `R -> R'`, each the dual halfedge that leaves `B`.
+///
+/// \tparam FaceGraph a model of `FaceGraph` whose faces are quadrilaterals
+/// \param h a dual halfedge (a halfedge of the face the walker leaves)
+/// \param turn how the walker leaves the entered quad
+/// \param g the quad mesh
 template <class FaceGraph>
 typename boost::graph_traits<FaceGraph>::halfedge_descriptor
 next_dual_halfedge(typename boost::graph_traits<FaceGraph>::halfedge_descriptor h, Turn turn,
@@ -42,8 +68,13 @@ next_dual_halfedge(typename boost::graph_traits<FaceGraph>::halfedge_descriptor 
   }
 }
 
-/// Whether the walker on `h` can step at all (the halfedge is not a boundary one and its
-/// face is not the outer face).
+/// \ingroup PkgQuadMeshStructureDualRef
+/// Whether the walker on `h` can step at all: neither `h` nor its opposite is a border
+/// halfedge, so there is a face to leave and a face to enter.
+///
+/// \tparam FaceGraph a model of `FaceGraph`
+/// \param h a halfedge of `g`
+/// \param g the quad mesh
 template <class FaceGraph>
 bool is_interior_dual_halfedge(typename boost::graph_traits<FaceGraph>::halfedge_descriptor h,
                                const FaceGraph& g)

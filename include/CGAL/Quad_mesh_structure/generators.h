@@ -36,7 +36,15 @@ inline std::size_t wrap(long i, long n) { return static_cast<std::size_t>(((i % 
 
 } // namespace internal
 
-/// A planar `nu` x `nv` grid of quads in [0,nu]x[0,nv]x{0}, with boundary.
+/// \ingroup PkgQuadMeshStructureGeneratorsRef
+/// A planar `nu` x `nv` grid of quads in [0,nu]x[0,nv]x{0}, with boundary. Its four corners
+/// have boundary valence 2 and are singular; the base complex is one patch.
+///
+/// \tparam PolygonMesh a model of `MutableFaceGraph` with an internal point property map
+/// \param nu number of quads along x, at least 1
+/// \param nv number of quads along y, at least 1
+/// \param pm the output mesh, cleared first
+/// \throws std::invalid_argument if `nu` or `nv` is 0
 template <class PolygonMesh>
 void make_quad_grid(std::size_t nu, std::size_t nv, PolygonMesh& pm)
 {
@@ -54,10 +62,18 @@ void make_quad_grid(std::size_t nu, std::size_t nv, PolygonMesh& pm)
   internal::soup_to_mesh(pts, quads, pm);
 }
 
+/// \ingroup PkgQuadMeshStructureGeneratorsRef
 /// A torus of `nu` x `nv` quads (`nu` around the tube's axis of revolution, `nv` around
 /// the tube). With `shift` = 0 it is a regular grid (no singular vertex, one patch); with
 /// `shift` = s the last column is glued to the first one `s` rows up, which turns the
 /// `nv` rings around the tube into q-helices of pitch s.
+///
+/// \tparam PolygonMesh a model of `MutableFaceGraph` with an internal point property map
+/// \param nu number of quads around the axis of revolution, at least 3
+/// \param nv number of quads around the tube, at least 3
+/// \param pm the output mesh, cleared first
+/// \param shift rows by which the seam is glued out of line
+/// \throws std::invalid_argument if `nu` or `nv` is less than 3
 template <class PolygonMesh>
 void make_quad_torus(std::size_t nu, std::size_t nv, PolygonMesh& pm, long shift = 0)
 {
@@ -86,8 +102,19 @@ void make_quad_torus(std::size_t nu, std::size_t nv, PolygonMesh& pm, long shift
   internal::soup_to_mesh(pts, quads, pm);
 }
 
+/// \ingroup PkgQuadMeshStructureGeneratorsRef
 /// An open cylinder of `nu` quads around and `nv` rows, glued with `shift` rows along
 /// its seam (shift 0: a regular cylinder whose rings are closed quad loops).
+///
+/// With a shift, only the rows that exist on both sides of the seam are glued, so the
+/// cylinder has `nu` x `nv` - |`shift`| quads and its two boundaries are stepped.
+///
+/// \tparam PolygonMesh a model of `MutableFaceGraph` with an internal point property map
+/// \param nu number of quads around, at least 3
+/// \param nv number of rows, at least 1
+/// \param pm the output mesh, cleared first
+/// \param shift rows by which the seam is glued out of line
+/// \throws std::invalid_argument if `nu` < 3 or `nv` < 1
 template <class PolygonMesh>
 void make_quad_cylinder(std::size_t nu, std::size_t nv, PolygonMesh& pm, long shift = 0)
 {
@@ -117,6 +144,7 @@ void make_quad_cylinder(std::size_t nu, std::size_t nv, PolygonMesh& pm, long sh
   internal::soup_to_mesh(pts, quads, pm);
 }
 
+/// \ingroup PkgQuadMeshStructureGeneratorsRef
 /// The surface of the cube [0,n]^3 with n x n quads per side: 8 valence-3 vertices, a
 /// 6-patch base complex.
 ///
@@ -124,6 +152,12 @@ void make_quad_cylinder(std::size_t nu, std::size_t nv, PolygonMesh& pm, long sh
 /// `n/2` and glued again rotated by s quads (the paper's Figure 1(b)): the vertical quad
 /// loops become one long helical poly-chord and the base complex fine, with the same
 /// 8 valence-3 vertices and the same number of quads.
+///
+/// \tparam PolygonMesh a model of `MutableFaceGraph` with an internal point property map
+/// \param n quads along each edge of the cube, at least 1 (at least 2 with a shift)
+/// \param pm the output mesh, cleared first
+/// \param band_shift quads by which the upper half of the side band is rotated
+/// \throws std::invalid_argument if `n` is too small
 template <class PolygonMesh>
 void make_quad_cube(std::size_t n, PolygonMesh& pm, long band_shift = 0)
 {

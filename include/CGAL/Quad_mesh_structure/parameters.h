@@ -23,10 +23,23 @@ enum repair_polygon_soup_t { repair_polygon_soup };
 enum edge_is_frozen_t { edge_is_frozen };
 } // namespace internal_np
 
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// The named parameters of the package. They are free functions (CGAL 5.5 offers no way to
+/// add members to `CGAL::Named_function_parameters`); each takes an optional pack as its
+/// last argument, so they chain with CGAL's own named parameters in both orders:
+/// \code
+/// namespace QMS = CGAL::Quad_mesh_structure;
+/// QMS::parameters::edge_is_feature_map(efm).vertex_point_map(vpm);
+/// QMS::parameters::edge_is_feature_map(efm, CGAL::parameters::vertex_point_map(vpm));
+/// \endcode
 namespace parameters {
 
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// The type of the empty pack of named parameters, the default of every `np` argument.
 using Default = CGAL::parameters::Default_named_parameters;
 
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// The empty pack of named parameters: every parameter takes its default value.
 inline Default default_values() { return Default(); }
 
 #define CGAL_QMS_NAMED_PARAMETER(TAG, NAME)                                          \
@@ -37,17 +50,29 @@ inline Default default_values() { return Default(); }
     return CGAL::Named_function_parameters<T, internal_np::TAG, Base>(t, b);        \
   }
 
-/// a property map with value type `bool` over edges: `true` for feature edges.
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// A property map with key type `edge_descriptor` and value type `bool`: `true` for feature
+/// edges (for instance from `CGAL::Polygon_mesh_processing::detect_sharp_edges()`). The base
+/// complex uses them as additional patch borders. Default: no feature edge.
 CGAL_QMS_NAMED_PARAMETER(edge_is_feature_t, edge_is_feature_map)
-/// `bool`: whether a GP-operator may merge singular vertices (default `false`).
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// `bool`: whether a GP-operator may collapse the edges between two singular vertices and
+/// so merge them (the paper's right-most FERTILITY result). Default: `false`.
 CGAL_QMS_NAMED_PARAMETER(allow_singularity_merges_t, allow_singularity_merges)
+/// \ingroup PkgQuadMeshStructureNamedParameters
 /// `std::size_t`: upper bound on the number of GP-operators the optimizer applies.
 CGAL_QMS_NAMED_PARAMETER(maximum_number_of_operations_t, maximum_number_of_operations)
-/// `unsigned int`: smoothing iterations after each helix removal.
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// `unsigned int`: tangential smoothing iterations after each helix removal (Section 3,
+/// step 3 of the paper).
 CGAL_QMS_NAMED_PARAMETER(number_of_smoothing_iterations_t, number_of_smoothing_iterations)
-/// `bool`: whether the reader may orient the polygon soup and drop isolated points.
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// `bool`: whether `read_quad_mesh()` may orient an inconsistently oriented polygon soup and
+/// drop isolated points instead of reporting them. Default: `false`.
 CGAL_QMS_NAMED_PARAMETER(repair_polygon_soup_t, repair_polygon_soup)
-/// a property map with value type `bool` over edges: `true` for edges no GP-operator may touch.
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// A property map with key type `edge_descriptor` and value type `bool`: `true` for edges
+/// that no atomic operation of a GP-operator may shift or collapse. Default: no frozen edge.
 CGAL_QMS_NAMED_PARAMETER(edge_is_frozen_t, edge_is_frozen_map)
 
 #undef CGAL_QMS_NAMED_PARAMETER

@@ -15,13 +15,26 @@
 namespace CGAL {
 namespace Quad_mesh_structure {
 
+/// \ingroup PkgQuadMeshStructureStatisticsRef
 /// Counts, valences and base-complex figures of a quad mesh.
 struct Quad_mesh_statistics
 {
+  /// \var vertices
+  /// number of vertices
+  /// \var edges
+  /// number of edges
+  /// \var faces
+  /// number of faces
+  /// \var boundary_edges
+  /// number of edges on the boundary (0 for a closed mesh)
   std::size_t vertices = 0, edges = 0, faces = 0, boundary_edges = 0;
+  /// V - E + F (2 for a sphere, 2 - 2g for a closed surface of genus g)
   long euler_characteristic = 0;
+  /// `true` if every face is a quadrilateral; the base-complex figures are computed only then
   bool all_quads = false;
+  /// number of singular vertices (see `is_singular_vertex()`)
   std::size_t singular_vertices = 0;
+  /// interior and boundary valence histograms
   Valence_histogram valences;
   /// The base complex without feature edges: the paper's figure (headline).
   Base_complex_statistics base_complex;
@@ -30,7 +43,13 @@ struct Quad_mesh_statistics
   Base_complex_statistics base_complex_with_features;
 };
 
+/// \ingroup PkgQuadMeshStructureStatisticsRef
 /// Computes `Quad_mesh_statistics` of `g`.
+///
+/// \tparam FaceGraph a model of `FaceListGraph` with internal edge and face indices
+/// \tparam NamedParameters a sequence of named parameters
+/// \param g the mesh; if it is not all quads only the counts and valences are filled in
+/// \param np optional named parameters among the ones listed below
 ///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{edge_is_feature_map}

@@ -12,7 +12,12 @@
 namespace CGAL {
 namespace Quad_mesh_structure {
 
+/// \ingroup PkgQuadMeshStructureSingularRef
 /// The valence a vertex has in a regular quad grid: 4 inside, 3 on the boundary.
+///
+/// \tparam FaceGraph a model of `FaceGraph`
+/// \param v a vertex of `g`
+/// \param g the quad mesh
 template <class FaceGraph>
 unsigned int regular_valence(typename boost::graph_traits<FaceGraph>::vertex_descriptor v,
                              const FaceGraph& g)
@@ -20,7 +25,12 @@ unsigned int regular_valence(typename boost::graph_traits<FaceGraph>::vertex_des
   return is_border(v, g) ? 3u : 4u;
 }
 
+/// \ingroup PkgQuadMeshStructureSingularRef
 /// `true` if `v` is singular: interior valence != 4 or boundary valence != 3.
+///
+/// \tparam FaceGraph a model of `FaceGraph`
+/// \param v a vertex of `g`
+/// \param g the quad mesh
 template <class FaceGraph>
 bool is_singular_vertex(typename boost::graph_traits<FaceGraph>::vertex_descriptor v,
                         const FaceGraph& g)
@@ -28,8 +38,15 @@ bool is_singular_vertex(typename boost::graph_traits<FaceGraph>::vertex_descript
   return degree(v, g) != regular_valence(v, g);
 }
 
+/// \ingroup PkgQuadMeshStructureSingularRef
 /// Writes `true` into `is_singular` for every singular vertex, `false` otherwise;
 /// returns the number of singular vertices.
+///
+/// \tparam FaceGraph a model of `FaceListGraph`
+/// \tparam VertexIsSingularMap a model of `WritablePropertyMap` with `vertex_descriptor` as
+///   key type and `bool` as value type
+/// \param g the quad mesh
+/// \param is_singular the property map that receives the result
 template <class FaceGraph, class VertexIsSingularMap>
 std::size_t mark_singular_vertices(const FaceGraph& g, VertexIsSingularMap is_singular)
 {
@@ -42,13 +59,21 @@ std::size_t mark_singular_vertices(const FaceGraph& g, VertexIsSingularMap is_si
   return n;
 }
 
+/// \ingroup PkgQuadMeshStructureSingularRef
 /// Valence histograms: interior valence -> count, boundary valence -> count.
 struct Valence_histogram
 {
+  /// number of interior vertices of each valence
   std::map<unsigned int, std::size_t> interior;
+  /// number of boundary vertices of each valence
   std::map<unsigned int, std::size_t> boundary;
 };
 
+/// \ingroup PkgQuadMeshStructureSingularRef
+/// The valence histograms of `g`, interior and boundary vertices apart.
+///
+/// \tparam FaceGraph a model of `FaceListGraph`
+/// \param g the quad mesh
 template <class FaceGraph>
 Valence_histogram valence_histogram(const FaceGraph& g)
 {
@@ -58,8 +83,12 @@ Valence_histogram valence_histogram(const FaceGraph& g)
   return h;
 }
 
+/// \ingroup PkgQuadMeshStructureSingularRef
 /// The multiset of singular valences, keyed by (is_boundary, valence): the invariant every
 /// GP-operator keeps.
+///
+/// \tparam FaceGraph a model of `FaceListGraph`
+/// \param g the quad mesh
 template <class FaceGraph>
 std::map<std::pair<bool, unsigned int>, std::size_t> singular_valences(const FaceGraph& g)
 {
