@@ -258,10 +258,8 @@ detect_q_helices_impl(const Dual_parametric_lines<FaceGraph>& lines, const Named
       hx.length = r.second + hx.turn_length;
       if(l.closed) hx.length = (std::min)(hx.length, n);
       hx.winding_number = double(hx.length) / double(hx.turn_length);
-      hx.dual_halfedges.reserve(hx.length);
-      for(std::size_t i = 0; i < hx.length; ++i)
-        hx.dual_halfedges.push_back(l.halfedges[(r.first + i) % n]);
-      candidates.push_back(std::move(hx));
+      candidates.push_back(std::move(hx)); // dual halfedges filled in once accepted
+
     }
     a = b;
   }
@@ -286,6 +284,9 @@ detect_q_helices_impl(const Dual_parametric_lines<FaceGraph>& lines, const Named
       }
       if(contains_smaller) { ++result.rejected_containing_smaller_pitch; continue; }
       has_minimal_helix[H.line] = 1;
+      H.dual_halfedges.reserve(H.length);
+      for(std::size_t k = 0; k < H.length; ++k)
+        H.dual_halfedges.push_back(l.halfedges[(H.first_position + k) % l.length()]);
       result.helices.push_back(std::move(H));
     }
     a = b;
