@@ -1,0 +1,283 @@
+// The state-machine graph of Bommes, Lempfer, Kobbelt 2011, Section 2.3 / Figure 7(a), as an
+// implicit Boost graph in the shape of <CGAL/boost/graph/Dual.h>.
+//
+// Every dual halfedge h of the quad mesh carries three graph vertices, one per state of the
+// automaton of Figure 4 (shift left, collapse, shift right); vertex descriptor
+// 3 * halfedge_index(h) + state. Out-edges are computed on the fly from the automaton, so the
+// graph costs nothing but the halfedge table: a breadth-first search pays only for what it
+// visits. Removed vertices and blocked transitions are expressed with boost::filtered_graph.
+#ifndef CGAL_QUAD_MESH_STRUCTURE_STATE_MACHINE_GRAPH_H
+#define CGAL_QUAD_MESH_STRUCTURE_STATE_MACHINE_GRAPH_H
+
+#include <CGAL/Quad_mesh_structure/dual_halfedge.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <boost/graph/graph_traits.hpp>
+#include <boost/iterator/counting_iterator.hpp>
+#include <boost/iterator/iterator_facade.hpp>
+
+#include <cstddef>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_mesh_structure {
+
+/// The atomic operations of a GP-operator (Figure 3); also the states of the automaton of
+/// Figure 4. The numeric value is the state part of a state-machine graph vertex.
+enum class Atomic_operation : unsigned char { shift_left = 0, collapse = 1, shift_right = 2 };
+
+/// A transition of the automaton of Figure 4: leave the entered quad with `turn` and
+/// continue in `state`.
+struct State_transition
+{
+  Turn turn;
+  Atomic_operation state;
+};
+
+/// The transitions allowed from `s` (Figure 4): straight keeps the state; from shift-left
+/// only a right turn into collapse; from collapse a left turn into shift-left or a right turn
+/// into shift-right; from shift-right only a left turn into collapse. Never turning twice
+/// the same way is what keeps the singularities (notes: every violation moves them).
+/// Returns the number of transitions written to `out` (2 or 3).
+inline int automaton_transitions(Atomic_operation s, State_transition out[3])
+{
+  switch(s) {
+    case Atomic_operation::shift_left:
+      out[0] = {Turn::straight, Atomic_operation::shift_left};
+      out[1] = {Turn::right, Atomic_operation::collapse};
+      return 2;
+    case Atomic_operation::collapse:
+      out[0] = {Turn::straight, Atomic_operation::collapse};
+      out[1] = {Turn::left, Atomic_operation::shift_left};
+      out[2] = {Turn::right, Atomic_operation::shift_right};
+      return 3;
+    default:
+      out[0] = {Turn::straight, Atomic_operation::shift_right};
+      out[1] = {Turn::left, Atomic_operation::collapse};
+      return 2;
+  }
+}
+
+/// `true` if the automaton of Figure 4 allows `from` followed by `to` after leaving the
+/// quad with `turn`.
+inline bool is_automaton_transition(Atomic_operation from, Turn turn, Atomic_operation to)
+{
+  State_transition tr[3];
+  const int n = automaton_transitions(from, tr);
+  for(int k = 0; k < n; ++k)
+    if(tr[k].turn == turn && tr[k].state == to)
+      return true;
+  return false;
+}
+
+/// An edge of the state-machine graph: from `source` the walker leaves the entered quad with
+/// `turn` and reaches `target`.
+struct State_machine_edge
+{
+  std::size_t source = 0;
+  std::size_t target = 0;
+  Turn turn = Turn::straight;
+
+  friend bool operator==(const State_machine_edge& a, const State_machine_edge& b)
+  {
+    return a.source == b.source && a.target == b.target;
+  }
+  friend bool operator!=(const State_machine_edge& a, const State_machine_edge& b) { return !(a == b); }
+};
+
+/// The state-machine graph of a quad mesh (Figure 7(a)): a directed graph with three vertices
+/// per dual halfedge whose paths are exactly the dual paths compatible with the automaton
+/// of Figure 4. Models `IncidenceGraph` and `VertexListGraph` through the
+/// `boost::graph_traits` specialization below.
+///
+/// The graph refers to the halfedges of `g` when it is built; it must be rebuilt after the
+/// mesh connectivity changes (for example after executing a GP-operator).
+///
+/// \tparam FaceGraph a model of `FaceGraph` whose faces are quadrilaterals
+template <class FaceGraph>
+class State_machine_graph
+{
+public:
+  typedef boost::graph_traits<FaceGraph> Face_graph_traits;
+  typedef typename Face_graph_traits::halfedge_descriptor halfedge_descriptor;
+  typedef std::size_t vertex_descriptor;
+  typedef State_machine_edge edge_descriptor;
+  typedef typename CGAL::GetInitializedHalfedgeIndexMap<FaceGraph>::const_type Halfedge_index_map;
+
+  /// Out-edge iterator: enumerates the automaton transitions of the source state, computing
+  /// the target dual halfedge with `next_dual_halfedge()` on dereference.
+  class Out_edge_iterator
+    : public boost::iterator_facade<Out_edge_iterator, State_machine_edge,
+                                    std::forward_iterator_tag, State_machine_edge>
+  {
+  public:
+    Out_edge_iterator() = default;
+    Out_edge_iterator(const State_machine_graph* g, vertex_descriptor v, int k) : m_g(g), m_v(v), m_k(k) {}
+
+  private:
+    friend class boost::iterator_core_access;
+    State_machine_edge dereference() const { return m_g->out_edge(m_v, m_k); }
+    bool equal(const Out_edge_iterator& o) const { return m_v == o.m_v && m_k == o.m_k; }
+    void increment() { ++m_k; }
+
+    const State_machine_graph* m_g = nullptr;
+    vertex_descriptor m_v = 0;
+    int m_k = 0;
+  };
+
+  /// Builds the graph of `g`: one table from halfedge indices to halfedges, nothing else.
+  explicit State_machine_graph(const FaceGraph& g)
+    : m_g(&g), m_hidx(CGAL::get_initialized_halfedge_index_map(g))
+  {
+    std::size_t n = 0;
+    for(halfedge_descriptor h : halfedges(g))
+      n = (std::max)(n, std::size_t(get(m_hidx, h)) + 1);
+    m_halfedges.assign(n, Face_graph_traits::null_halfedge());
+    for(halfedge_descriptor h : halfedges(g))
+      m_halfedges[get(m_hidx, h)] = h;
+  }
+
+  const FaceGraph& face_graph() const { return *m_g; }
+  const Halfedge_index_map& halfedge_index_map() const { return m_hidx; }
+
+  /// Size of the halfedge index space (removed halfedges of a `Surface_mesh` included).
+  std::size_t number_of_halfedge_indices() const { return m_halfedges.size(); }
+  std::size_t number_of_graph_vertices() const { return 3 * m_halfedges.size(); }
+
+  std::size_t index(halfedge_descriptor h) const { return std::size_t(get(m_hidx, h)); }
+  halfedge_descriptor halfedge_of_index(std::size_t i) const { return m_halfedges[i]; }
+
+  /// The graph vertex of dual halfedge `h` in state `op`.
+  vertex_descriptor vertex(halfedge_descriptor h, Atomic_operation op) const
+  {
+    return 3 * index(h) + std::size_t(op);
+  }
+  /// The dual halfedge of graph vertex `v` (the null halfedge for a removed halfedge).
+  halfedge_descriptor dual_halfedge(vertex_descriptor v) const { return m_halfedges[v / 3]; }
+  /// The state (atomic operation) of graph vertex `v`.
+  static Atomic_operation operation(vertex_descriptor v) { return Atomic_operation(v % 3); }
+
+  /// Number of automaton transitions out of `v`: none when its dual halfedge leads onto the
+  /// boundary (there is no quad to enter) or leaves the outer face (no walker stands there).
+  std::size_t out_degree(vertex_descriptor v) const
+  {
+    const halfedge_descriptor h = dual_halfedge(v);
+    if(h == Face_graph_traits::null_halfedge() || is_border(h, *m_g) || is_border(opposite(h, *m_g), *m_g))
+      return 0;
+    return operation(v) == Atomic_operation::collapse ? 3 : 2;
+  }
+
+  /// The `k`-th out-edge of `v`, `k < out_degree(v)`.
+  State_machine_edge out_edge(vertex_descriptor v, int k) const
+  {
+    State_transition tr[3];
+    automaton_transitions(operation(v), tr);
+    const halfedge_descriptor n = next_dual_halfedge(dual_halfedge(v), tr[k].turn, *m_g);
+    State_machine_edge e;
+    e.source = v;
+    e.target = vertex(n, tr[k].state);
+    e.turn = tr[k].turn;
+    return e;
+  }
+
+  std::pair<Out_edge_iterator, Out_edge_iterator> out_edges(vertex_descriptor v) const
+  {
+    return std::make_pair(Out_edge_iterator(this, v, 0), Out_edge_iterator(this, v, int(out_degree(v))));
+  }
+
+private:
+  const FaceGraph* m_g;
+  Halfedge_index_map m_hidx;
+  std::vector<halfedge_descriptor> m_halfedges;
+};
+
+} // namespace Quad_mesh_structure
+} // namespace CGAL
+
+namespace boost {
+
+/// `IncidenceGraph` and `VertexListGraph` traits of the state-machine graph.
+template <class FaceGraph>
+struct graph_traits<CGAL::Quad_mesh_structure::State_machine_graph<FaceGraph> >
+{
+private:
+  typedef CGAL::Quad_mesh_structure::State_machine_graph<FaceGraph> G;
+
+public:
+  struct traversal_category : public virtual boost::incidence_graph_tag,
+                              public virtual boost::vertex_list_graph_tag
+  {};
+  typedef std::size_t vertex_descriptor;
+  typedef CGAL::Quad_mesh_structure::State_machine_edge edge_descriptor;
+  typedef boost::directed_tag directed_category;
+  typedef boost::allow_parallel_edge_tag edge_parallel_category;
+  typedef typename G::Out_edge_iterator out_edge_iterator;
+  typedef boost::counting_iterator<std::size_t> vertex_iterator;
+  typedef std::size_t degree_size_type;
+  typedef std::size_t vertices_size_type;
+  // Not models of BidirectionalGraph / EdgeListGraph: these typedefs exist only because
+  // boost::filtered_graph names them unconditionally.
+  typedef out_edge_iterator in_edge_iterator;
+  typedef out_edge_iterator edge_iterator;
+  typedef std::size_t edges_size_type;
+
+  static vertex_descriptor null_vertex() { return (std::numeric_limits<std::size_t>::max)(); }
+};
+
+template <class FaceGraph>
+struct graph_traits<const CGAL::Quad_mesh_structure::State_machine_graph<FaceGraph> >
+  : public graph_traits<CGAL::Quad_mesh_structure::State_machine_graph<FaceGraph> >
+{};
+
+} // namespace boost
+
+namespace CGAL {
+namespace Quad_mesh_structure {
+
+template <class FaceGraph>
+std::pair<typename State_machine_graph<FaceGraph>::Out_edge_iterator,
+          typename State_machine_graph<FaceGraph>::Out_edge_iterator>
+out_edges(std::size_t v, const State_machine_graph<FaceGraph>& g)
+{
+  return g.out_edges(v);
+}
+
+template <class FaceGraph>
+std::size_t out_degree(std::size_t v, const State_machine_graph<FaceGraph>& g)
+{
+  return g.out_degree(v);
+}
+
+template <class FaceGraph>
+std::size_t source(const State_machine_edge& e, const State_machine_graph<FaceGraph>&)
+{
+  return e.source;
+}
+
+template <class FaceGraph>
+std::size_t target(const State_machine_edge& e, const State_machine_graph<FaceGraph>&)
+{
+  return e.target;
+}
+
+template <class FaceGraph>
+std::pair<boost::counting_iterator<std::size_t>, boost::counting_iterator<std::size_t> >
+vertices(const State_machine_graph<FaceGraph>& g)
+{
+  return std::make_pair(boost::counting_iterator<std::size_t>(0),
+                        boost::counting_iterator<std::size_t>(g.number_of_graph_vertices()));
+}
+
+template <class FaceGraph>
+std::size_t num_vertices(const State_machine_graph<FaceGraph>& g)
+{
+  return g.number_of_graph_vertices();
+}
+
+} // namespace Quad_mesh_structure
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,467 @@
+// Grid-preserving operators (Bommes, Lempfer, Kobbelt 2011, Section 2.3): finding a
+// shortest cycle through a start vertex of the state-machine graph, post-evaluating it for
+// realizability, restarting with a modified graph, and executing the atomic operations.
+//
+// Beyond the paper (see ../shared/notes/gp-operators.md): the face-visit rule is only a
+// cheap filter; every candidate is trial-executed with an undo log, which checks the link
+// condition at every collapse, the face the walker stands in at every step, and at the end
+// that the touched region is an all-quad manifold with the same singular valences and the
+// predicted number of removed faces.
+#ifndef CGAL_QUAD_MESH_STRUCTURE_GP_OPERATOR_H
+#define CGAL_QUAD_MESH_STRUCTURE_GP_OPERATOR_H
+
+#include <CGAL/Quad_mesh_structure/State_machine_graph.h>
+#include <CGAL/Quad_mesh_structure/dual_halfedge.h>
+#include <CGAL/Quad_mesh_structure/internal/gp_context.h>
+#include <CGAL/Quad_mesh_structure/internal/gp_execution.h>
+#include <CGAL/Quad_mesh_structure/internal/gp_search.h>
+#include <CGAL/Quad_mesh_structure/parameters.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_mesh_structure {
+
+/// One step of a GP-operator: the atomic operation applied to the edge of dual halfedge
+/// `halfedge` while the walker leaves face(halfedge) for face(opposite(halfedge)).
+template <class FaceGraph>
+struct GP_operator_step
+{
+  typename boost::graph_traits<FaceGraph>::halfedge_descriptor halfedge;
+  Atomic_operation operation;
+};
+
+/// A GP-operator: a cycle of the state-machine graph, in execution order from its start
+/// vertex. Valid only for the mesh state it was found on.
+template <class FaceGraph>
+struct GP_operator
+{
+  std::vector<GP_operator_step<FaceGraph> > steps;
+  /// faces the operator removes: its collapse steps minus the collapse steps the execution
+  /// skips (second passes through faces removed earlier by the same operator)
+  std::size_t predicted_removed_faces = 0;
+  /// breadth-first searches the iterative search needed (1: the first cycle was valid)
+  std::size_t number_of_searches = 0;
+  std::size_t number_of_collapses() const
+  {
+    std::size_t n = 0;
+    for(const auto& s : steps) n += s.operation == Atomic_operation::collapse ? 1 : 0;
+    return n;
+  }
+};
+
+/// Result of `execute_gp_operator()`.
+struct GP_execution_result
+{
+  GP_execution_status status = GP_execution_status::success;
+  std::size_t failed_step = 0;   ///< the failing step, or the number of steps if a final check failed
+  std::size_t removed_faces = 0; ///< faces removed (0 unless `status` is `success`)
+  explicit operator bool() const { return status == GP_execution_status::success; }
+};
+
+/// Why the last search of a `GP_operator_finder` ended without an operator.
+enum class GP_search_status {
+  found = 0,
+  start_forbidden,   ///< the start vertex is excluded (feature, frozen, boundary, singular merge)
+  no_cycle,          ///< no cycle through the start in what is left of the graph
+  search_limit,      ///< the restart budget was used up
+  invalid_prefix     ///< the open path is not a path of the state-machine graph
+};
+
+namespace internal {
+
+template <class FaceGraph, class NamedParameters>
+using Gp_vpm = typename CGAL::GetVertexPointMap<FaceGraph, NamedParameters>::type;
+
+} // namespace internal
+
+/// Searches GP-operators on one state of a mesh. Building it costs time linear in the mesh
+/// size (index tables, flags, scratch arrays); afterwards every search costs what it visits.
+/// Rebuild it after the mesh changes (for example after `execute()`).
+///
+/// The mesh is not const because candidates are trial-executed on it and rolled back; it is
+/// exactly as before when `find()` or `close()` returns.
+///
+/// \tparam FaceGraph a model of `MutableFaceGraph` whose faces are quadrilaterals
+/// \tparam VertexPointMap a read/write property map from vertices to points
+template <class FaceGraph,
+          class VertexPointMap = typename boost::property_map<FaceGraph, CGAL::vertex_point_t>::type>
+class GP_operator_finder
+{
+public:
+  typedef boost::graph_traits<FaceGraph> GT;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef State_machine_graph<FaceGraph> Graph;
+  typedef GP_operator_step<FaceGraph> Step;
+  typedef internal::Gp_context<FaceGraph, VertexPointMap> Context;
+  typedef internal::Gp_search<FaceGraph, VertexPointMap> Search;
+  typedef internal::Gp_executor<FaceGraph, VertexPointMap> Executor;
+
+  /// \cgalNamedParamsBegin
+  ///   \cgalParamNBegin{vertex_point_map}
+  ///     \cgalParamDescription{the vertex positions; collapses write merged positions}
+  ///     \cgalParamType{a model of `ReadWritePropertyMap`, vertex_descriptor -> Point_3}
+  ///     \cgalParamDefault{`get(CGAL::vertex_point, g)`}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{edge_is_feature_map}
+  ///     \cgalParamDescription{feature edges: never shifted; a collapse may not merge two feature lines}
+  ///     \cgalParamType{a model of `ReadablePropertyMap`, edge_descriptor -> bool}
+  ///     \cgalParamDefault{no feature edges}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{edge_is_frozen_map}
+  ///     \cgalParamDescription{edges no operation may shift or collapse}
+  ///     \cgalParamType{a model of `ReadablePropertyMap`, edge_descriptor -> bool}
+  ///     \cgalParamDefault{no frozen edge}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{vertex_is_constrained_map}
+  ///     \cgalParamDescription{frozen vertices: never merged or moved, no edge shifted onto or off them}
+  ///     \cgalParamType{a model of `ReadablePropertyMap`, vertex_descriptor -> bool}
+  ///     \cgalParamDefault{no frozen vertex}
+  ///   \cgalParamNEnd
+  ///   \cgalParamNBegin{allow_singularity_merges}
+  ///     \cgalParamDescription{whether a collapse may merge two singular vertices}
+  ///     \cgalParamType{bool}
+  ///     \cgalParamDefault{`false`}
+  ///   \cgalParamNEnd
+  /// \cgalNamedParamsEnd
+  template <class NamedParameters = parameters::Default>
+  explicit GP_operator_finder(FaceGraph& g, const NamedParameters& np = parameters::default_values())
+    : m_context(new Context(g, CGAL::parameters::choose_parameter(
+                                   CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                   get_property_map(CGAL::vertex_point, g)),
+                            np)),
+      m_search(new Search(*m_context)), m_executor(new Executor(*m_context))
+  {}
+
+  /// The state-machine graph of the mesh.
+  const Graph& graph() const { return m_context->smg; }
+  /// The state-machine graph with the excluded vertices and blocked transitions of the
+  /// current search filtered out (a `boost::filtered_graph`, no copy).
+  typename Search::Filtered_graph filtered_graph() const { return m_search->filtered_graph(); }
+
+  /// Upper bound on breadth-first searches per `find()` / `close()` (default 64).
+  void set_maximum_number_of_searches(std::size_t n) { m_max_searches = n; }
+
+  /// Whether the static exclusions (features, frozen elements, direct singular merges,
+  /// boundary) allow the graph vertex (`h`, `op`).
+  bool is_allowed(halfedge_descriptor h, Atomic_operation op) const
+  {
+    return m_search->statically_allowed(graph().vertex(h, op));
+  }
+
+  /// Finds a GP-operator whose first step applies `op` to the edge of dual halfedge `h`:
+  /// the shortest cycle through (`h`, `op`) of the state-machine graph that survives the
+  /// post-evaluation and a trial execution, searched again with the offending vertex removed
+  /// and from the last good vertex (backtracking when that vertex leads nowhere) until one
+  /// is valid, none is left, or the search budget is used up.
+  std::optional<GP_operator<FaceGraph> > find(halfedge_descriptor h, Atomic_operation op)
+  {
+    m_search->new_call();
+    const std::size_t v0 = graph().vertex(h, op);
+    if(!m_search->keep_vertex(v0)) { m_status = GP_search_status::start_forbidden; m_searches = 0; return std::nullopt; }
+    std::vector<std::size_t> prefix(1, v0);
+    return iterate(prefix, 1);
+  }
+
+  /// Extends the open dual path `open_path` = [d_0 .. d_m] (consecutive steps must be
+  /// transitions of the state-machine graph) to a GP-operator by searching from d_m back to
+  /// d_0 (Section 2.5, step 4), never using a graph vertex of `forbidden_steps`. The
+  /// operator starts with `open_path`.
+  template <class StepRange>
+  std::optional<GP_operator<FaceGraph> > close(const std::vector<Step>& open_path, const StepRange& forbidden_steps)
+  {
+    m_search->new_call();
+    m_searches = 0;
+    if(open_path.empty()) { m_status = GP_search_status::invalid_prefix; return std::nullopt; }
+    for(const auto& s : forbidden_steps)
+      m_search->forbid(graph().vertex(s.halfedge, s.operation));
+    std::vector<std::size_t> prefix;
+    for(const Step& s : open_path) {
+      const std::size_t v = graph().vertex(s.halfedge, s.operation);
+      if(!m_search->keep_vertex(v)) { m_status = GP_search_status::start_forbidden; return std::nullopt; }
+      if(!prefix.empty() && !is_graph_edge(prefix.back(), v)) { m_status = GP_search_status::invalid_prefix; return std::nullopt; }
+      prefix.push_back(v);
+    }
+    // A prefix vertex is never used twice; d_0 stays: it is the goal.
+    for(std::size_t i = 1; i < prefix.size(); ++i) m_search->forbid(prefix[i]);
+    return iterate(prefix, prefix.size());
+  }
+
+  /// Status and number of breadth-first searches of the last `find()` / `close()`.
+  GP_search_status last_status() const { return m_status; }
+  std::size_t last_number_of_searches() const { return m_searches; }
+  /// Trial executions that rejected a post-evaluated cycle in the last call.
+  std::size_t last_number_of_rejected_trials() const { return m_rejected_trials; }
+
+  /// Executes `op` (found on the current mesh state) with the strong guarantee; see
+  /// `execute_gp_operator()`. The finder must be rebuilt afterwards.
+  GP_execution_result execute(const GP_operator<FaceGraph>& op)
+  {
+    return run(op.steps, long(op.predicted_removed_faces), true);
+  }
+
+  /// Shortest cycle through graph vertex `v0` in the unfiltered-by-prefix graph with
+  /// boost::breadth_first_visit (no post-evaluation); for benchmarks.
+  bool bgl_shortest_cycle(std::size_t v0, std::vector<std::size_t>& cycle)
+  {
+    m_search->new_call();
+    m_search->set_prefix(std::vector<std::size_t>(1, v0));
+    return m_search->bgl_shortest_path(v0, v0, cycle);
+  }
+  /// The same search with a hand-rolled BFS over the same filtered graph.
+  bool hand_rolled_shortest_cycle(std::size_t v0, std::vector<std::size_t>& cycle)
+  {
+    m_search->new_call();
+    m_search->set_prefix(std::vector<std::size_t>(1, v0));
+    return m_search->hand_rolled_shortest_path(v0, v0, cycle);
+  }
+  std::size_t last_number_of_visited_vertices() const { return m_search->last_number_of_visited_vertices(); }
+
+  /// Internal: runs `steps` on the mesh. On failure the mesh is as before; on success it is
+  /// left modified until `commit()` (removes the disconnected elements) or `rollback()`.
+  template <class Steps>
+  GP_execution_result trial(const Steps& steps, long predicted, bool check_invariants)
+  {
+    const internal::Gp_walk_result r = m_executor->run(steps, predicted, check_invariants);
+    GP_execution_result out;
+    out.status = r.status;
+    out.failed_step = r.failed_step;
+    if(r.ok()) {
+      out.removed_faces = r.removed_faces;
+      m_glued = m_executor->glued_edges();
+    }
+    return out;
+  }
+  /// Internal: see `trial()`.
+  void commit() { m_executor->commit(); }
+  /// Internal: see `trial()`.
+  void rollback() { m_executor->rollback(); }
+  /// Internal: runs `steps` and commits on success.
+  template <class Steps>
+  GP_execution_result run(const Steps& steps, long predicted, bool check_invariants)
+  {
+    GP_execution_result r = trial(steps, predicted, check_invariants);
+    if(r) commit();
+    return r;
+  }
+  /// Internal: (kept, removed) halfedges of the edges glued by the last successful run.
+  const std::vector<std::pair<halfedge_descriptor, halfedge_descriptor> >& last_glued_edges() const { return m_glued; }
+
+  /// Post-evaluation of a closed cycle of steps (exposed for poly-chord collapse): returns
+  /// `false` if the face-visit rule rejects it, else the predicted removed faces.
+  std::optional<std::size_t> post_evaluate(const std::vector<Step>& steps)
+  {
+    std::vector<std::size_t> cycle;
+    for(const Step& s : steps) cycle.push_back(graph().vertex(s.halfedge, s.operation));
+    long predicted = 0;
+    if(cycle.empty() || m_search->post_evaluate(cycle, predicted) != internal::gp_npos) return std::nullopt;
+    return std::size_t(predicted);
+  }
+
+private:
+  bool is_graph_edge(std::size_t u, std::size_t v) const
+  {
+    const std::size_t d = graph().out_degree(u);
+    for(std::size_t k = 0; k < d; ++k)
+      if(graph().out_edge(u, int(k)).target == v) return true;
+    return false;
+  }
+
+  std::vector<Step> to_steps(const std::vector<std::size_t>& cycle) const
+  {
+    std::vector<Step> steps;
+    steps.reserve(cycle.size());
+    for(std::size_t v : cycle) steps.push_back(Step{graph().dual_halfedge(v), Graph::operation(v)});
+    return steps;
+  }
+
+  // The iterative search of Section 2.3. `prefix` holds v_0 .. v_k; its first `mandatory`
+  // vertices are never given up.
+  std::optional<GP_operator<FaceGraph> > iterate(std::vector<std::size_t>& prefix, std::size_t mandatory)
+  {
+    m_searches = 0;
+    m_rejected_trials = 0;
+    std::vector<std::size_t> path, cycle;
+    // Gives up the cycle from position `cut` on and excludes the vertex there; false if
+    // that would eat into the mandatory prefix.
+    auto restart_before = [&](std::size_t cut) {
+      if(cut < mandatory || cut >= cycle.size()) return false;
+      m_search->forbid(cycle[cut]);
+      prefix.assign(cycle.begin(), cycle.begin() + long(cut));
+      return true;
+    };
+    while(true) {
+      if(m_searches >= m_max_searches) { m_status = GP_search_status::search_limit; return std::nullopt; }
+      ++m_searches;
+      m_search->set_prefix(prefix);
+      if(!m_search->bgl_shortest_path(prefix.back(), prefix.front(), path)) {
+        if(prefix.size() > mandatory) { // backtrack: this vertex leads nowhere
+          m_search->forbid(prefix.back());
+          prefix.pop_back();
+          continue;
+        }
+        m_status = GP_search_status::no_cycle;
+        return std::nullopt;
+      }
+      cycle.assign(prefix.begin(), prefix.end() - 1);
+      cycle.insert(cycle.end(), path.begin(), path.end());
+      long predicted = 0;
+      const std::size_t k = m_search->post_evaluate(cycle, predicted);
+      if(k != internal::gp_npos) {
+        // Visit k enters a face it may not enter: drop step k (or, inside the mandatory
+        // prefix, the step leaving that face).
+        const std::size_t cut = k < mandatory ? k + 1 : k;
+        if(!restart_before(cut)) { m_status = GP_search_status::no_cycle; return std::nullopt; }
+        continue;
+      }
+      const std::vector<Step> steps = to_steps(cycle);
+      const internal::Gp_walk_result r = m_executor->run(steps, predicted, true);
+      if(r.ok()) {
+        m_executor->rollback();
+        GP_operator<FaceGraph> op;
+        op.steps = steps;
+        op.predicted_removed_faces = std::size_t(predicted);
+        op.number_of_searches = m_searches;
+        m_status = GP_search_status::found;
+        return op;
+      }
+      ++m_rejected_trials;
+      // A step failed: keep what executed, exclude the failing step. A final check failed:
+      // exclude the closing step.
+      const std::size_t cut = (std::min)(r.failed_step, cycle.size() - 1);
+      if(!restart_before(cut)) { m_status = GP_search_status::no_cycle; return std::nullopt; }
+    }
+  }
+
+  std::unique_ptr<Context> m_context;
+  std::unique_ptr<Search> m_search;
+  std::unique_ptr<Executor> m_executor;
+  std::size_t m_max_searches = 64;
+  GP_search_status m_status = GP_search_status::found;
+  std::size_t m_searches = 0, m_rejected_trials = 0;
+  std::vector<std::pair<halfedge_descriptor, halfedge_descriptor> > m_glued;
+};
+
+/// Finds a GP-operator starting with `op` on dual halfedge `h` (see
+/// `GP_operator_finder::find()`). Builds a finder, so it costs time linear in the mesh size;
+/// use a `GP_operator_finder` for many searches on the same mesh. `g` is left unchanged.
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the vertex positions}
+///     \cgalParamType{a model of `ReadWritePropertyMap`, vertex_descriptor -> Point_3}
+///     \cgalParamDefault{`get(CGAL::vertex_point, g)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{edge_is_feature_map}
+///     \cgalParamDescription{feature edges: never shifted; no merge of two feature lines}
+///     \cgalParamType{a model of `ReadablePropertyMap`, edge_descriptor -> bool}
+///     \cgalParamDefault{no feature edges}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{edge_is_frozen_map}
+///     \cgalParamDescription{edges no operation may touch}
+///     \cgalParamType{a model of `ReadablePropertyMap`, edge_descriptor -> bool}
+///     \cgalParamDefault{no frozen edge}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_is_constrained_map}
+///     \cgalParamDescription{frozen vertices}
+///     \cgalParamType{a model of `ReadablePropertyMap`, vertex_descriptor -> bool}
+///     \cgalParamDefault{no frozen vertex}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{allow_singularity_merges}
+///     \cgalParamDescription{whether a collapse may merge singular vertices}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+template <class FaceGraph, class NamedParameters = parameters::Default>
+std::optional<GP_operator<FaceGraph> >
+find_gp_operator(FaceGraph& g, typename boost::graph_traits<FaceGraph>::halfedge_descriptor h,
+                 Atomic_operation op, const NamedParameters& np = parameters::default_values())
+{
+  GP_operator_finder<FaceGraph, internal::Gp_vpm<FaceGraph, NamedParameters> > finder(g, np);
+  return finder.find(h, op);
+}
+
+/// Extends the open dual path `open_path` to a GP-operator, searching from its last to its
+/// first vertex and never using a step of `forbidden_steps` (Section 2.5, step 4); see
+/// `GP_operator_finder::close()`. Named parameters as for `find_gp_operator()`.
+template <class FaceGraph, class StepRange, class NamedParameters = parameters::Default>
+std::optional<GP_operator<FaceGraph> >
+close_gp_operator(FaceGraph& g, const std::vector<GP_operator_step<FaceGraph> >& open_path,
+                  const StepRange& forbidden_steps, const NamedParameters& np = parameters::default_values())
+{
+  GP_operator_finder<FaceGraph, internal::Gp_vpm<FaceGraph, NamedParameters> > finder(g, np);
+  return finder.close(open_path, forbidden_steps);
+}
+
+/// Executes the GP-operator `op` on `g`, the mesh state it was found on: the atomic
+/// operations in step order, 2-gons removed as they appear, collapsed vertices merged at the
+/// midpoint (or at the more constrained vertex: boundary, feature, singular). Strong
+/// guarantee: if any step is not executable or any check fails (link condition, all-quad,
+/// manifold, singular valences, removed faces = `op.predicted_removed_faces`), `g` is left
+/// exactly as it was and the status says why. Removed elements stay as garbage in a
+/// `Surface_mesh` (call `collect_garbage()` when convenient). A writable
+/// `edge_is_feature_map` is updated where two edges are glued into one.
+///
+/// Named parameters as for `find_gp_operator()`.
+template <class FaceGraph, class NamedParameters = parameters::Default>
+GP_execution_result execute_gp_operator(FaceGraph& g, const GP_operator<FaceGraph>& op,
+                                        const NamedParameters& np = parameters::default_values())
+{
+  // Execution needs no search state: only the flags and the undo-logged executor.
+  typedef internal::Gp_vpm<FaceGraph, NamedParameters> VPM;
+  internal::Gp_context<FaceGraph, VPM> context(
+    g, CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                          get_property_map(CGAL::vertex_point, g)),
+    np);
+  internal::Gp_executor<FaceGraph, VPM> executor(context);
+  const internal::Gp_walk_result w = executor.run(op.steps, long(op.predicted_removed_faces), true);
+  GP_execution_result r;
+  r.status = w.status;
+  r.failed_step = w.failed_step;
+  if(!w.ok()) return r;
+  r.removed_faces = w.removed_faces;
+  // Glued edges keep the feature flag of either half; read before the removal so the
+  // removed edge can still be read.
+  auto is_feature = CGAL::parameters::choose_parameter(
+    CGAL::parameters::get_parameter(np, internal_np::edge_is_feature),
+    CGAL::Constant_property_map<typename boost::graph_traits<FaceGraph>::edge_descriptor, bool>(false));
+  std::vector<std::pair<typename boost::graph_traits<FaceGraph>::edge_descriptor, bool> > updates;
+  for(const auto& kr : executor.glued_edges())
+    updates.emplace_back(edge(kr.first, g), get(is_feature, edge(kr.first, g)) || get(is_feature, edge(kr.second, g)));
+  executor.commit();
+  for(const auto& u : updates) put(is_feature, u.first, u.second);
+  return r;
+}
+
+namespace internal {
+
+/// Executes `steps` without the final invariant checks (singular valences, all-quad,
+/// predicted face count) but still with the strong guarantee on realizability; for tests
+/// that show what automaton violations do.
+template <class FaceGraph>
+GP_execution_result execute_steps_unchecked(FaceGraph& g, const std::vector<GP_operator_step<FaceGraph> >& steps)
+{
+  typedef typename boost::property_map<FaceGraph, CGAL::vertex_point_t>::type VPM;
+  internal::Gp_context<FaceGraph, VPM> context(g, get_property_map(CGAL::vertex_point, g), parameters::default_values());
+  internal::Gp_executor<FaceGraph, VPM> executor(context);
+  const internal::Gp_walk_result w = executor.run(steps, -1, false);
+  GP_execution_result r;
+  r.status = w.status;
+  r.failed_step = w.failed_step;
+  if(w.ok()) { r.removed_faces = w.removed_faces; executor.commit(); }
+  return r;
+}
+
+} // namespace internal
+
+} // namespace Quad_mesh_structure
+} // namespace CGAL
+
+#endif

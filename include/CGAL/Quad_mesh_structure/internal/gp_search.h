@@ -1,0 +1,348 @@
+// Breadth-first search in the state-machine graph (boost::breadth_first_visit on a
+// boost::filtered_graph), a hand-rolled BFS over the same filtered graph for comparison,
+// and the post-evaluation of a cycle (the paper's face-visit rule with its two exceptions).
+//
+// Every per-search array is epoch-stamped: starting a search costs O(1) and a search costs
+// what it visits, whatever the mesh size.
+#ifndef CGAL_QUAD_MESH_STRUCTURE_INTERNAL_GP_SEARCH_H
+#define CGAL_QUAD_MESH_STRUCTURE_INTERNAL_GP_SEARCH_H
+
+#include <CGAL/Quad_mesh_structure/State_machine_graph.h>
+#include <CGAL/Quad_mesh_structure/internal/gp_context.h>
+#include <CGAL/Quad_mesh_structure/internal/gp_execution.h>
+
+#include <boost/graph/breadth_first_search.hpp>
+#include <boost/graph/filtered_graph.hpp>
+#include <boost/graph/graph_concepts.hpp>
+#include <boost/property_map/property_map.hpp>
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_mesh_structure {
+namespace internal {
+
+constexpr std::uint32_t gp_npos32 = (std::numeric_limits<std::uint32_t>::max)();
+constexpr std::size_t gp_npos = (std::numeric_limits<std::size_t>::max)();
+
+template <class FaceGraph, class VertexPointMap>
+class Gp_search
+{
+public:
+  typedef Gp_context<FaceGraph, VertexPointMap> Context;
+  typedef State_machine_graph<FaceGraph> Graph;
+  typedef boost::graph_traits<FaceGraph> GT;
+  typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  typedef typename GT::face_descriptor face_descriptor;
+
+  // ---- filtered_graph predicates: small handles on the search state.
+  struct Keep_vertex
+  {
+    const Gp_search* s = nullptr;
+    bool operator()(std::size_t v) const { return s->keep_vertex(v); }
+  };
+  struct Keep_transition
+  {
+    const Gp_search* s = nullptr;
+    bool operator()(const State_machine_edge& e) const { return s->keep_transition(e); }
+  };
+  typedef boost::filtered_graph<Graph, Keep_transition, Keep_vertex> Filtered_graph;
+
+  // ---- BFS plumbing
+  struct Color_map
+  {
+    typedef std::size_t key_type;
+    typedef boost::default_color_type value_type;
+    typedef value_type reference;
+    typedef boost::read_write_property_map_tag category;
+    Gp_search* s = nullptr;
+    friend value_type get(const Color_map& m, std::size_t v)
+    {
+      return m.s->m_color_stamp[v] == m.s->m_color_epoch ? value_type(m.s->m_color[v]) : boost::white_color;
+    }
+    friend void put(const Color_map& m, std::size_t v, value_type c)
+    {
+      m.s->m_color_stamp[v] = m.s->m_color_epoch;
+      m.s->m_color[v] = std::uint8_t(c);
+    }
+  };
+  // A FIFO over a reused vector whose empty() turns true once the goal is found: the
+  // early exit of breadth_first_visit without exceptions.
+  struct Buffer
+  {
+    typedef std::size_t value_type;
+    typedef std::size_t size_type;
+    std::vector<std::size_t>* q = nullptr;
+    std::size_t head = 0;
+    const bool* done = nullptr;
+    void push(std::size_t v) { q->push_back(v); }
+    void pop() { ++head; }
+    std::size_t& top() { return (*q)[head]; }
+    const std::size_t& top() const { return (*q)[head]; }
+    bool empty() const { return *done || head == q->size(); }
+    std::size_t size() const { return q->size() - head; }
+  };
+  struct Visitor : public boost::default_bfs_visitor
+  {
+    std::size_t goal = 0;
+    std::uint32_t* pred = nullptr;
+    std::size_t* last = nullptr;
+    bool* done = nullptr;
+    template <class E, class G>
+    void examine_edge(const E& e, const G&) const
+    {
+      if(!*done && e.target == goal) { *last = e.source; *done = true; }
+    }
+    template <class E, class G>
+    void tree_edge(const E& e, const G&) const { pred[e.target] = std::uint32_t(e.source); }
+  };
+
+  explicit Gp_search(const Context& c) : m_c(c)
+  {
+    BOOST_CONCEPT_ASSERT((boost::IncidenceGraphConcept<Graph>));
+    BOOST_CONCEPT_ASSERT((boost::VertexListGraphConcept<Graph>));
+    BOOST_CONCEPT_ASSERT((boost::IncidenceGraphConcept<Filtered_graph>));
+    BOOST_CONCEPT_ASSERT((boost::ReadWritePropertyMapConcept<Color_map, std::size_t>));
+    const std::size_t nvert = c.smg.number_of_graph_vertices();
+    m_color_stamp.assign(nvert, 0);
+    m_color.assign(nvert, 0);
+    m_pred.assign(nvert, gp_npos32);
+    m_forbid_stamp.assign(nvert, 0);
+    m_static_ok.assign(nvert, 0);
+    for(std::size_t v = 0; v < nvert; ++v)
+      m_static_ok[v] = statically_allowed(v) ? 1 : 0;
+    m_fv_stamp.assign(c.nf, 0);
+    m_fv_count.assign(c.nf, 0);
+    m_fv_entry.assign(c.nf, gp_npos32);
+    m_pe_stamp.assign(c.nf, 0);
+    m_pe_count.assign(c.nf, 0);
+    m_pe_entry.assign(c.nf, gp_npos32);
+    m_face_of_halfedge.assign(c.nh, gp_npos32);
+    for(halfedge_descriptor h : halfedges(*c.g))
+      if(!is_border(h, *c.g))
+        m_face_of_halfedge[c.hi(h)] = std::uint32_t(c.fi(face(h, *c.g)));
+  }
+
+  const Graph& graph() const { return m_c.smg; }
+  Filtered_graph filtered_graph() const
+  {
+    return Filtered_graph(m_c.smg, Keep_transition{this}, Keep_vertex{this});
+  }
+
+  // Static exclusions (Section 2.3, "Feature and singularity preservation").
+  bool statically_allowed(std::size_t v) const
+  {
+    const FaceGraph& g = *m_c.g;
+    const halfedge_descriptor h = m_c.smg.dual_halfedge(v);
+    if(h == GT::null_halfedge() || is_border(h, g) || is_border(opposite(h, g), g)) return false;
+    const std::uint8_t hf = m_c.hflags[m_c.hi(h)];
+    if(hf & gp_h_frozen) return false;
+    const std::uint8_t fl = m_c.vflags[m_c.vi(target(h, g))], fr = m_c.vflags[m_c.vi(source(h, g))];
+    if((fl | fr) & gp_v_frozen) return false;
+    const Atomic_operation op = Graph::operation(v);
+    if(op == Atomic_operation::collapse) {
+      if((fl & gp_v_singular) && (fr & gp_v_singular) && !m_c.allow_singularity_merges) return false;
+      if((fl & gp_v_feature) && (fr & gp_v_feature) && !(hf & gp_h_feature)) return false;
+      return true;
+    }
+    if(hf & gp_h_feature) return false;
+    const halfedge_descriptor t = opposite(h, g);
+    const auto moved_to = op == Atomic_operation::shift_left ? source(prev(t, g), g) : target(next(t, g), g);
+    return !(m_c.vflags[m_c.vi(moved_to)] & gp_v_frozen);
+  }
+
+  bool keep_vertex(std::size_t v) const { return m_static_ok[v] && m_forbid_stamp[v] != m_forbid_epoch; }
+
+  // Blocks the transitions that pass through a face the prefix already visited, unless it
+  // is the second pass the paper allows (straight, orthogonal to a first straight collapse
+  // pass), and any transition through the start face but the one closing the cycle.
+  bool keep_transition(const State_machine_edge& e) const
+  {
+    const std::uint32_t F = m_face_of_halfedge[e.target / 3];
+    if(F == m_start_face) return e.target == m_goal;
+    if(m_fv_stamp[F] != m_fv_epoch) return true;
+    if(m_fv_count[F] >= 2 || m_fv_entry[F] == gp_npos32) return false;
+    if(e.turn != Turn::straight || Graph::operation(e.source) != Graph::operation(e.target)) return false;
+    return orthogonal(opposite(m_c.smg.dual_halfedge(e.source), *m_c.g), m_fv_entry[F]);
+  }
+
+  bool orthogonal(halfedge_descriptor entry, std::uint32_t first_entry) const
+  {
+    const FaceGraph& g = *m_c.g;
+    const halfedge_descriptor f = m_c.smg.halfedge_of_index(first_entry);
+    return entry == next(f, g) || entry == prev(f, g);
+  }
+
+  // ---- search state management
+  void new_call()
+  {
+    std::vector<unsigned>* arrays[] = {&m_forbid_stamp};
+    m_forbid_epoch = m_forbid_epoch_counter.next(arrays, 1);
+  }
+  void forbid(std::size_t v) { m_forbid_stamp[v] = m_forbid_epoch; }
+
+  // The faces visited by the prefix v_0..v_k: visit i is the transition v_i -> v_{i+1}
+  // through face(opposite(h_i)).
+  void set_prefix(const std::vector<std::size_t>& prefix)
+  {
+    std::vector<unsigned>* arrays[] = {&m_fv_stamp};
+    m_fv_epoch = m_fv_epoch_counter.next(arrays, 1);
+    m_goal = prefix.front();
+    m_start_face = m_face_of_halfedge[prefix.front() / 3];
+    for(std::size_t i = 0; i + 1 < prefix.size(); ++i) {
+      const std::size_t u = prefix[i], w = prefix[i + 1];
+      const halfedge_descriptor e = opposite(m_c.smg.dual_halfedge(u), *m_c.g);
+      const std::uint32_t F = m_face_of_halfedge[w / 3];
+      const bool straight_collapse = Graph::operation(u) == Atomic_operation::collapse &&
+                                     Graph::operation(w) == Atomic_operation::collapse &&
+                                     m_c.smg.dual_halfedge(w) == next(next(e, *m_c.g), *m_c.g);
+      if(m_fv_stamp[F] != m_fv_epoch) {
+        m_fv_stamp[F] = m_fv_epoch;
+        m_fv_count[F] = 1;
+        m_fv_entry[F] = straight_collapse ? std::uint32_t(m_c.hi(e)) : gp_npos32;
+      } else {
+        ++m_fv_count[F];
+      }
+    }
+  }
+
+  /// Shortest path from `src` to `goal` (goal may equal src: a cycle) with
+  /// boost::breadth_first_visit; `path` receives src .. last vertex before goal.
+  bool bgl_shortest_path(std::size_t src, std::size_t goal, std::vector<std::size_t>& path)
+  {
+    std::vector<unsigned>* arrays[] = {&m_color_stamp};
+    m_color_epoch = m_color_epoch_counter.next(arrays, 1);
+    m_queue.clear();
+    bool done = false;
+    std::size_t last = gp_npos;
+    Buffer Q;
+    Q.q = &m_queue;
+    Q.done = &done;
+    Visitor vis;
+    vis.goal = goal;
+    vis.pred = m_pred.data();
+    vis.last = &last;
+    vis.done = &done;
+    Color_map cm;
+    cm.s = this;
+    const Filtered_graph fg = filtered_graph();
+    boost::breadth_first_visit(fg, src, Q, vis, cm);
+    m_last_visited = m_queue.size();
+    if(!done) return false;
+    return reconstruct(src, last, path);
+  }
+
+  /// The same search, hand-rolled over the same filtered graph (the reference for the
+  /// BGL overhead measured in the benchmark).
+  bool hand_rolled_shortest_path(std::size_t src, std::size_t goal, std::vector<std::size_t>& path)
+  {
+    std::vector<unsigned>* arrays[] = {&m_color_stamp};
+    m_color_epoch = m_color_epoch_counter.next(arrays, 1);
+    m_queue.clear();
+    m_queue.push_back(src);
+    m_color_stamp[src] = m_color_epoch;
+    const Graph& G = m_c.smg;
+    for(std::size_t head = 0; head < m_queue.size(); ++head) {
+      const std::size_t u = m_queue[head];
+      const int d = int(G.out_degree(u));
+      for(int k = 0; k < d; ++k) {
+        const State_machine_edge e = G.out_edge(u, k);
+        if(!keep_vertex(e.target) || !keep_transition(e)) continue;
+        if(e.target == goal) { m_last_visited = m_queue.size(); return reconstruct(src, u, path); }
+        if(m_color_stamp[e.target] == m_color_epoch) continue;
+        m_color_stamp[e.target] = m_color_epoch;
+        m_pred[e.target] = std::uint32_t(u);
+        m_queue.push_back(e.target);
+      }
+    }
+    m_last_visited = m_queue.size();
+    return false;
+  }
+
+  std::size_t last_number_of_visited_vertices() const { return m_last_visited; }
+
+  /// Post-evaluation of a closed cycle (Section 2.3): a face may be visited twice only by a
+  /// straight collapse pass followed by a straight orthogonal pass, and the start face only
+  /// by the closing visit. Returns the index of the first illegal visit (visit k enters
+  /// face(opposite(h_k)) by step k), or gp_npos; counts the steps the execution will skip
+  /// (the second pass' exit step) and the predicted number of removed faces.
+  std::size_t post_evaluate(const std::vector<std::size_t>& cycle, long& predicted_removed_faces)
+  {
+    const FaceGraph& g = *m_c.g;
+    std::vector<unsigned>* arrays[] = {&m_pe_stamp};
+    const unsigned ep = m_pe_epoch_counter.next(arrays, 1);
+    const std::size_t n = cycle.size();
+    const std::uint32_t start_face = m_face_of_halfedge[cycle.front() / 3];
+    long collapses = 0, skipped_collapses = 0;
+    for(std::size_t k = 0; k < n; ++k)
+      if(Graph::operation(cycle[k]) == Atomic_operation::collapse) ++collapses;
+    for(std::size_t k = 0; k < n; ++k) {
+      const std::size_t u = cycle[k], w = cycle[(k + 1) % n];
+      const halfedge_descriptor e = opposite(m_c.smg.dual_halfedge(u), g);
+      const std::uint32_t F = m_face_of_halfedge[m_c.hi(e)];
+      if(F == gp_npos32) return k;
+      if(F == start_face && k + 1 != n) return k;
+      const bool straight = m_c.smg.dual_halfedge(w) == next(next(e, g), g);
+      const Atomic_operation su = Graph::operation(u), sw = Graph::operation(w);
+      if(m_pe_stamp[F] != ep) {
+        m_pe_stamp[F] = ep;
+        m_pe_count[F] = 1;
+        m_pe_entry[F] = (straight && su == Atomic_operation::collapse && sw == Atomic_operation::collapse)
+                          ? std::uint32_t(m_c.hi(e)) : gp_npos32;
+        continue;
+      }
+      if(m_pe_count[F] == 1 && m_pe_entry[F] != gp_npos32 && straight && su == sw &&
+         orthogonal(e, m_pe_entry[F]) && k + 1 != n) {
+        m_pe_count[F] = 2;
+        if(sw == Atomic_operation::collapse) ++skipped_collapses;
+        continue;
+      }
+      return k;
+    }
+    predicted_removed_faces = collapses - skipped_collapses;
+    return gp_npos;
+  }
+
+private:
+  bool reconstruct(std::size_t src, std::size_t last, std::vector<std::size_t>& path)
+  {
+    path.clear();
+    for(std::size_t v = last; v != src; v = m_pred[v]) {
+      path.push_back(v);
+      if(path.size() > m_queue.size() + 1) return false; // corrupt predecessor chain: cannot happen
+    }
+    path.push_back(src);
+    std::reverse(path.begin(), path.end());
+    return true;
+  }
+
+public:
+  // Read by Color_map's free get/put (friends of Color_map, not of this class).
+  unsigned m_color_epoch = 0;
+  std::vector<unsigned> m_color_stamp;
+  std::vector<std::uint8_t> m_color;
+
+private:
+  const Context& m_c;
+  Epoch m_color_epoch_counter, m_forbid_epoch_counter, m_fv_epoch_counter, m_pe_epoch_counter;
+  unsigned m_forbid_epoch = 0, m_fv_epoch = 0;
+  std::vector<std::uint32_t> m_pred;
+  std::vector<unsigned> m_forbid_stamp;
+  std::vector<std::uint8_t> m_static_ok;
+  std::vector<unsigned> m_fv_stamp, m_pe_stamp;
+  std::vector<std::uint8_t> m_fv_count, m_pe_count;
+  std::vector<std::uint32_t> m_fv_entry, m_pe_entry;
+  std::vector<std::uint32_t> m_face_of_halfedge;
+  std::vector<std::size_t> m_queue;
+  std::size_t m_goal = 0;
+  std::uint32_t m_start_face = gp_npos32;
+  std::size_t m_last_visited = 0;
+};
+
+} // namespace internal
+} // namespace Quad_mesh_structure
+} // namespace CGAL
+
+#endif

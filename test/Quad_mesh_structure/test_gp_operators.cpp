@@ -1,0 +1,608 @@
+// GP-operators (Section 2.3): the state-machine graph, the search and the execution.
+#include <CGAL/Quad_mesh_structure/State_machine_graph.h>
+#include <CGAL/Quad_mesh_structure/base_complex.h>
+#include <CGAL/Quad_mesh_structure/generators.h>
+#include <CGAL/Quad_mesh_structure/gp_operator.h>
+#include <CGAL/Quad_mesh_structure/poly_chord_collapse.h>
+#include <CGAL/Quad_mesh_structure/read_quad_mesh.h>
+#include <CGAL/Quad_mesh_structure/singular_vertices.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+
+#include <boost/graph/filtered_graph.hpp>
+#include <boost/graph/graph_concepts.hpp>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace QMS = CGAL::Quad_mesh_structure;
+typedef CGAL::Epick K;
+typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+typedef boost::graph_traits<Mesh>::halfedge_descriptor halfedge_descriptor;
+typedef boost::graph_traits<Mesh>::vertex_descriptor vertex_descriptor;
+typedef boost::graph_traits<Mesh>::edge_descriptor edge_descriptor;
+typedef boost::graph_traits<Mesh>::face_descriptor face_descriptor;
+typedef QMS::GP_operator_step<Mesh> Step;
+typedef QMS::Atomic_operation Op;
+typedef QMS::State_machine_graph<Mesh> SMG;
+
+BOOST_CONCEPT_ASSERT((boost::IncidenceGraphConcept<SMG>));
+BOOST_CONCEPT_ASSERT((boost::VertexListGraphConcept<SMG>));
+
+namespace {
+
+#if defined(__GLIBC__)
+// These tests execute tens of thousands of operators, each on a fresh mesh copy with its own
+// O(n) scratch arrays; glibc would return the heap top to the system after every one and
+// fault it back in (most of the run time went to the kernel). Keep the heap instead.
+[[maybe_unused]] const int keep_heap = (mallopt(M_TRIM_THRESHOLD, 256 << 20), mallopt(M_TOP_PAD, 64 << 20), 0);
+#endif
+
+const Op kOps[3] = {Op::shift_left, Op::collapse, Op::shift_right};
+
+std::string mesh_path(const std::string& name) { return std::string(QMS_SHARED_MESHES_DIR) + "/" + name; }
+
+// Loads a shared mesh; the calling test fails (not skips) when it is missing.
+bool load(const std::string& name, Mesh& m)
+{
+  std::ifstream probe(mesh_path(name));
+  if(!probe) {
+    ADD_FAILURE() << "shared mesh missing: " << mesh_path(name);
+    return false;
+  }
+  const auto check = QMS::read_quad_mesh(mesh_path(name), m);
+  if(!check) {
+    ADD_FAILURE() << "cannot read " << mesh_path(name) << ": " << check.message;
+    return false;
+  }
+  return true;
+}
+
+long euler(const Mesh& m)
+{
+  return long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces());
+}
+
+struct Snapshot
+{
+  long euler = 0;
+  std::size_t faces = 0;
+  std::map<std::pair<bool, unsigned>, std::size_t> singular;
+};
+
+Snapshot snapshot(const Mesh& m) { return Snapshot{euler(m), m.number_of_faces(), QMS::singular_valences(m)}; }
+
+// Every invariant a GP-operator must keep; returns an empty string or what is broken.
+std::string check_result(Mesh& m, const Snapshot& before, std::size_t removed)
+{
+  m.collect_garbage();
+  if(!CGAL::is_valid_polygon_mesh(m)) return "invalid polygon mesh";
+  for(face_descriptor f : faces(m))
+    if(degree(f, m) != 4) return "not all-quad";
+  std::size_t fan_total = 0;
+  for(vertex_descriptor v : vertices(m)) fan_total += degree(v, m);
+  if(fan_total != num_halfedges(m)) return "non-manifold vertex";
+  for(edge_descriptor e : edges(m)) {
+    const auto& p = m.point(source(e, m));
+    const auto& q = m.point(target(e, m));
+    if(CGAL::squared_distance(p, q) == 0) return "zero-length edge";
+    if(source(e, m) == target(e, m)) return "loop edge";
+  }
+  if(euler(m) != before.euler) return "Euler characteristic changed";
+  if(QMS::singular_valences(m) != before.singular) return "singular valences changed";
+  if(m.number_of_faces() + removed != before.faces) return "face count differs from prediction";
+  return std::string();
+}
+
+halfedge_descriptor he(const Mesh& m, std::size_t u, std::size_t v)
+{
+  auto r = CGAL::halfedge(Mesh::Vertex_index(u), Mesh::Vertex_index(v), m);
+  EXPECT_TRUE(r.second) << "no halfedge " << u << "->" << v;
+  return r.first;
+}
+
+// A dual path: segments of straight steps in one state, each entered with a turn.
+struct Segment
+{
+  QMS::Turn turn_in;
+  Op state;
+  int count;
+};
+
+std::vector<Step> build_path(const Mesh& m, halfedge_descriptor h0, const std::vector<Segment>& segs)
+{
+  std::vector<Step> steps;
+  halfedge_descriptor h = h0;
+  for(std::size_t s = 0; s < segs.size(); ++s)
+    for(int k = 0; k < segs[s].count; ++k) {
+      if(!steps.empty())
+        h = QMS::next_dual_halfedge(h, k == 0 ? segs[s].turn_in : QMS::Turn::straight, m);
+      steps.push_back(Step{h, segs[s].state});
+    }
+  return steps;
+}
+
+// The turn from one dual halfedge to the next, or -1 if they are not consecutive.
+int turn_between(const Mesh& m, halfedge_descriptor a, halfedge_descriptor b)
+{
+  for(QMS::Turn t : {QMS::Turn::straight, QMS::Turn::left, QMS::Turn::right})
+    if(QMS::next_dual_halfedge(a, t, m) == b) return int(t);
+  return -1;
+}
+
+// Whether the cyclic step sequence is a closed path accepted by the automaton of Figure 4.
+bool is_automaton_cycle(const Mesh& m, const std::vector<Step>& steps)
+{
+  for(std::size_t i = 0; i < steps.size(); ++i) {
+    const Step& a = steps[i];
+    const Step& b = steps[(i + 1) % steps.size()];
+    const int t = turn_between(m, a.halfedge, b.halfedge);
+    if(t < 0 || !QMS::is_automaton_transition(a.operation, QMS::Turn(t), b.operation)) return false;
+  }
+  return true;
+}
+
+struct Connectivity
+{
+  std::vector<std::size_t> next, target, hface, vh, fh;
+  std::vector<K::Point_3> points;
+  bool operator==(const Connectivity& o) const
+  {
+    return next == o.next && target == o.target && hface == o.hface && vh == o.vh && fh == o.fh && points == o.points;
+  }
+};
+
+// Every connectivity field, removed elements included: the strong guarantee means equality.
+Connectivity connectivity(const Mesh& m)
+{
+  Connectivity c;
+  for(std::size_t i = 0; i < m.num_halfedges(); ++i) {
+    const Mesh::Halfedge_index h(i);
+    c.next.push_back(std::size_t(m.next(h)));
+    c.target.push_back(std::size_t(m.target(h)));
+    c.hface.push_back(std::size_t(m.face(h)));
+  }
+  for(std::size_t i = 0; i < m.num_vertices(); ++i) {
+    c.vh.push_back(std::size_t(m.halfedge(Mesh::Vertex_index(i))));
+    c.points.push_back(m.point(Mesh::Vertex_index(i)));
+  }
+  for(std::size_t i = 0; i < m.num_faces(); ++i) c.fh.push_back(std::size_t(m.halfedge(Mesh::Face_index(i))));
+  return c;
+}
+
+std::size_t number_of_patches(Mesh m)
+{
+  m.collect_garbage();
+  auto sep = m.add_property_map<edge_descriptor, bool>("e:sep", false).first;
+  auto pid = m.add_property_map<face_descriptor, std::size_t>("f:pid", 0).first;
+  return QMS::compute_base_complex(m, sep, pid).number_of_patches;
+}
+
+// Torus of make_quad_torus: vertex id(i, j) = i * nv + j; face (i, j) = [id(i,j), id(i+1,j),
+// id(i+1,j+1), id(i,j+1)]. The dual halfedge leaving face (i, j-1) upwards (+j) is
+// id(i+1, j) -> id(i, j).
+halfedge_descriptor torus_up(const Mesh& m, std::size_t nu, std::size_t nv, std::size_t i, std::size_t j)
+{
+  return he(m, ((i + 1) % nu) * nv + (j % nv), (i % nu) * nv + (j % nv));
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------------------
+// The graph
+// ---------------------------------------------------------------------------------------
+
+TEST(StateMachineGraph, OutEdgesFollowTheAutomaton)
+{
+  Mesh m;
+  QMS::make_quad_torus(6, 5, m);
+  SMG g(m);
+  EXPECT_EQ(num_vertices(g), 3 * num_halfedges(m));
+  typedef boost::filtered_graph<SMG, boost::keep_all, boost::keep_all> FG;
+  BOOST_CONCEPT_ASSERT((boost::IncidenceGraphConcept<FG>));
+  std::size_t checked = 0;
+  for(auto vit = vertices(g).first; vit != vertices(g).second; ++vit) {
+    const std::size_t v = *vit;
+    const halfedge_descriptor h = g.dual_halfedge(v);
+    ASSERT_EQ(g.vertex(h, SMG::operation(v)), v);
+    std::set<std::pair<int, int> > seen;
+    for(auto e : CGAL::make_range(out_edges(v, g))) {
+      ASSERT_EQ(source(e, g), v);
+      const std::size_t w = target(e, g);
+      EXPECT_EQ(g.dual_halfedge(w), QMS::next_dual_halfedge(h, e.turn, m));
+      EXPECT_TRUE(QMS::is_automaton_transition(SMG::operation(v), e.turn, SMG::operation(w)));
+      seen.emplace(int(e.turn), int(SMG::operation(w)));
+    }
+    std::set<std::pair<int, int> > expected;
+    switch(SMG::operation(v)) {
+      case Op::shift_left: expected = {{0, 0}, {2, 1}}; break;
+      case Op::collapse: expected = {{0, 1}, {1, 0}, {2, 2}}; break;
+      case Op::shift_right: expected = {{0, 2}, {1, 1}}; break;
+    }
+    EXPECT_EQ(seen, expected);
+    EXPECT_EQ(out_degree(v, g), expected.size());
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3 * num_halfedges(m));
+  // Never step back: no transition turns the same way twice in a row.
+  EXPECT_FALSE(QMS::is_automaton_transition(Op::shift_left, QMS::Turn::left, Op::shift_left));
+  EXPECT_FALSE(QMS::is_automaton_transition(Op::shift_left, QMS::Turn::straight, Op::collapse));
+  EXPECT_FALSE(QMS::is_automaton_transition(Op::shift_right, QMS::Turn::right, Op::collapse));
+}
+
+TEST(StateMachineGraph, BoundaryHalfedgesHaveNoOutEdges)
+{
+  Mesh m;
+  QMS::make_quad_grid(3, 3, m);
+  SMG g(m);
+  for(halfedge_descriptor h : halfedges(m)) {
+    const bool dead_end = is_border(h, m) || is_border(opposite(h, m), m);
+    for(Op op : kOps) EXPECT_EQ(out_degree(g.vertex(h, op), g) == 0, dead_end);
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Execution on regular tori (Figure 5)
+// ---------------------------------------------------------------------------------------
+
+TEST(GPExecution, StraightCollapseLoopRemovesOneColumn)
+{
+  Mesh m;
+  QMS::make_quad_torus(12, 8, m);
+  const Snapshot before = snapshot(m);
+  QMS::GP_operator<Mesh> op;
+  op.steps = build_path(m, torus_up(m, 12, 8, 3, 0), {{QMS::Turn::straight, Op::collapse, 8}});
+  op.predicted_removed_faces = 8;
+  ASSERT_TRUE(is_automaton_cycle(m, op.steps));
+  const auto r = QMS::execute_gp_operator(m, op);
+  ASSERT_TRUE(r) << QMS::to_string(r.status);
+  EXPECT_EQ(r.removed_faces, 8u);
+  EXPECT_EQ(check_result(m, before, 8), "");
+  EXPECT_EQ(m.number_of_faces(), 88u);
+}
+
+TEST(GPExecution, StraightShiftLoopsKeepAllQuads)
+{
+  for(Op s : {Op::shift_left, Op::shift_right}) {
+    Mesh m;
+    QMS::make_quad_torus(12, 8, m);
+    const Snapshot before = snapshot(m);
+    QMS::GP_operator<Mesh> op;
+    op.steps = build_path(m, torus_up(m, 12, 8, 3, 0), {{QMS::Turn::straight, s, 8}});
+    const auto r = QMS::execute_gp_operator(m, op);
+    ASSERT_TRUE(r) << QMS::to_string(r.status);
+    EXPECT_EQ(check_result(m, before, 0), "");
+    EXPECT_EQ(m.number_of_faces(), 96u);
+  }
+}
+
+TEST(GPExecution, StaircaseColumnRemovesOneQuadPerRow)
+{
+  // Figure 5: up 3 collapsing, 2 shift-left steps sideways, up 1, 2 shift-right steps back,
+  // up 4: one quad per row goes, as for a straight column, and no singularity appears.
+  Mesh m;
+  QMS::make_quad_torus(12, 8, m);
+  const Snapshot before = snapshot(m);
+  QMS::GP_operator<Mesh> op;
+  op.steps = build_path(m, torus_up(m, 12, 8, 5, 0),
+                        {{QMS::Turn::straight, Op::collapse, 3}, {QMS::Turn::left, Op::shift_left, 2},
+                         {QMS::Turn::right, Op::collapse, 1}, {QMS::Turn::right, Op::shift_right, 2},
+                         {QMS::Turn::left, Op::collapse, 4}});
+  ASSERT_EQ(op.steps.size(), 12u);
+  ASSERT_TRUE(is_automaton_cycle(m, op.steps));
+  op.predicted_removed_faces = op.number_of_collapses();
+  EXPECT_EQ(op.predicted_removed_faces, 8u);
+  const auto r = QMS::execute_gp_operator(m, op);
+  ASSERT_TRUE(r) << QMS::to_string(r.status) << " at step " << r.failed_step;
+  EXPECT_EQ(check_result(m, before, 8), "");
+  EXPECT_EQ(m.number_of_faces(), 88u);
+  EXPECT_TRUE(QMS::singular_valences(m).empty());
+}
+
+TEST(GPExecution, AutomatonViolationsCreateValence3And5Pairs)
+{
+  // Straight loops whose state changes without a turn (shift-left -> collapse, collapse ->
+  // shift-left): executable and all-quad, but singularities appear. The checked execution
+  // refuses them and leaves the mesh untouched.
+  const std::vector<std::vector<Segment> > violations = {
+    {{QMS::Turn::straight, Op::shift_left, 4}, {QMS::Turn::straight, Op::collapse, 4}},
+    {{QMS::Turn::straight, Op::shift_right, 3}, {QMS::Turn::straight, Op::collapse, 5}},
+  };
+  for(const auto& segs : violations) {
+    Mesh m;
+    QMS::make_quad_torus(12, 8, m);
+    const Snapshot before = snapshot(m);
+    QMS::GP_operator<Mesh> op;
+    op.steps = build_path(m, torus_up(m, 12, 8, 2, 0), segs);
+    ASSERT_FALSE(is_automaton_cycle(m, op.steps));
+    op.predicted_removed_faces = op.number_of_collapses();
+    const Connectivity c0 = connectivity(m);
+    const auto refused = QMS::execute_gp_operator(m, op);
+    EXPECT_FALSE(refused);
+    EXPECT_TRUE(connectivity(m) == c0) << "refused operator changed the mesh";
+
+    const auto r = QMS::internal::execute_steps_unchecked(m, op.steps);
+    ASSERT_TRUE(r) << QMS::to_string(r.status);
+    Mesh c = m;
+    c.collect_garbage();
+    EXPECT_TRUE(CGAL::is_valid_polygon_mesh(c));
+    for(face_descriptor f : faces(c)) EXPECT_EQ(degree(f, c), 4u);
+    const auto sv = QMS::singular_valences(c);
+    const std::size_t v3 = sv.count({false, 3u}) ? sv.at({false, 3u}) : 0;
+    const std::size_t v5 = sv.count({false, 5u}) ? sv.at({false, 5u}) : 0;
+    EXPECT_GE(v3, 1u);
+    EXPECT_EQ(v3, v5) << "valence-3 and valence-5 vertices come in pairs";
+    EXPECT_NE(sv, before.singular);
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Search: every found operator must execute and keep every invariant
+// ---------------------------------------------------------------------------------------
+
+namespace {
+
+struct Tally
+{
+  std::size_t starts = 0, found = 0, restarts = 0, none = 0, excluded = 0, violations = 0;
+  std::size_t steps = 0, removed = 0;
+  std::map<std::string, std::size_t> problems;
+  void print(const char* name) const
+  {
+    std::printf("[gp] %-26s starts %6zu  found %6zu  (restarts %5zu)  none %6zu  excluded %6zu  "
+                "violations %zu  mean steps %.1f  mean removed %.1f\n",
+                name, starts, found, restarts, none, excluded, violations,
+                found ? double(steps) / double(found) : 0., found ? double(removed) / double(found) : 0.);
+    for(const auto& p : problems) std::printf("[gp]     %s: %zu\n", p.first.c_str(), p.second);
+  }
+};
+
+template <class Finder>
+void try_start(Mesh& m, Finder& finder, const Snapshot& before, halfedge_descriptor h, Op op, Tally& t,
+               bool execute = true)
+{
+  ++t.starts;
+  const auto r = finder.find(h, op);
+  if(!r) {
+    if(finder.last_status() == QMS::GP_search_status::start_forbidden) ++t.excluded; else ++t.none;
+    return;
+  }
+  ++t.found;
+  t.steps += r->steps.size();
+  t.removed += r->predicted_removed_faces;
+  if(r->number_of_searches > 1) ++t.restarts;
+  auto problem = [&](const std::string& what) { ++t.violations; ++t.problems[what]; };
+  if(r->steps.empty() || r->steps[0].halfedge != h || r->steps[0].operation != op) problem("does not start at the start");
+  if(!is_automaton_cycle(m, r->steps)) problem("violates the automaton");
+  if(!execute) return;
+  Mesh c = m;
+  const auto res = QMS::execute_gp_operator(c, *r);
+  if(!res) { problem(std::string("execution failed: ") + QMS::to_string(res.status)); return; }
+  if(res.removed_faces != r->predicted_removed_faces) problem("removed faces differ from prediction");
+  const std::string bad = check_result(c, before, r->predicted_removed_faces);
+  if(!bad.empty()) problem(bad);
+}
+
+void exhaustive(Mesh& m, const char* name, Tally& t)
+{
+  const Snapshot before = snapshot(m);
+  const Connectivity c0 = connectivity(m);
+  QMS::GP_operator_finder<Mesh> finder(m);
+  std::vector<halfedge_descriptor> hs(halfedges(m).begin(), halfedges(m).end());
+  for(halfedge_descriptor h : hs)
+    for(Op op : kOps) try_start(m, finder, before, h, op, t);
+  EXPECT_TRUE(connectivity(m) == c0) << name << ": searching changed the mesh";
+  t.print(name);
+  EXPECT_EQ(t.violations, 0u) << name;
+}
+
+void random_starts(Mesh& m, const char* name, std::size_t n, unsigned seed, Tally& t)
+{
+  const Snapshot before = snapshot(m);
+  const Connectivity c0 = connectivity(m);
+  QMS::GP_operator_finder<Mesh> finder(m);
+  std::vector<halfedge_descriptor> hs(halfedges(m).begin(), halfedges(m).end());
+  std::mt19937 rng(seed);
+  std::uniform_int_distribution<std::size_t> pick(0, hs.size() - 1);
+  std::uniform_int_distribution<int> state(0, 2);
+  for(std::size_t i = 0; i < n; ++i) try_start(m, finder, before, hs[pick(rng)], kOps[state(rng)], t);
+  EXPECT_TRUE(connectivity(m) == c0) << name << ": searching changed the mesh";
+  t.print(name);
+  EXPECT_EQ(t.violations, 0u) << name;
+}
+
+} // namespace
+
+TEST(GPSearch, EveryStartOnGeneratedMeshes)
+{
+  {
+    Mesh m;
+    QMS::make_quad_torus(12, 8, m);
+    Tally t;
+    exhaustive(m, "torus 12x8", t);
+    // On a regular torus every start closes: straight loops or detours of shifts.
+    EXPECT_EQ(t.found, t.starts);
+  }
+  {
+    Mesh m;
+    QMS::make_quad_torus(9, 7, m, 2);
+    Tally t;
+    exhaustive(m, "torus 9x7 shift 2", t);
+    EXPECT_GT(t.found, 0u);
+  }
+  {
+    Mesh m;
+    QMS::make_quad_grid(6, 5, m);
+    Tally t;
+    exhaustive(m, "grid 6x5", t);
+    EXPECT_EQ(t.found, 0u) << "a planar grid has no closed dual path";
+  }
+  {
+    Mesh m;
+    QMS::make_quad_cube(4, m);
+    Tally t;
+    exhaustive(m, "cube 4", t);
+    EXPECT_GT(t.found, t.starts / 2);
+  }
+  {
+    Mesh m;
+    QMS::make_quad_cube(6, m, 1);
+    Tally t;
+    exhaustive(m, "cube 6 band shift 1", t);
+    EXPECT_GT(t.found, 0u);
+  }
+}
+
+TEST(GPSearch, RegularTorusFindsOneColumnOrOneRing)
+{
+  Mesh m;
+  QMS::make_quad_torus(12, 8, m);
+  QMS::GP_operator_finder<Mesh> finder(m);
+  // Collapse start going up: the shortest cycle is the straight column of 8 collapses.
+  const auto op = finder.find(torus_up(m, 12, 8, 4, 3), Op::collapse);
+  ASSERT_TRUE(op);
+  EXPECT_EQ(op->steps.size(), 8u);
+  EXPECT_EQ(op->predicted_removed_faces, 8u);
+  EXPECT_EQ(op->number_of_searches, 1u);
+  const auto sl = finder.find(torus_up(m, 12, 8, 4, 3), Op::shift_left);
+  ASSERT_TRUE(sl);
+  EXPECT_EQ(sl->steps.size(), 8u);
+  EXPECT_EQ(sl->predicted_removed_faces, 0u);
+}
+
+TEST(GPSearch, EveryStartOnDuck)
+{
+  Mesh m;
+  if(!load("duck_miq8_qex_267q.obj", m)) return;
+  Tally t;
+  exhaustive(m, "duck_miq8_qex_267q", t);
+  EXPECT_GT(t.found, t.starts / 4);
+}
+
+TEST(GPSearch, EveryStartOnFandisk)
+{
+  Mesh m;
+  if(!load("fandisk_qex_897q.obj", m)) return;
+  Tally t;
+  exhaustive(m, "fandisk_qex_897q", t);
+  EXPECT_GT(t.found, t.starts / 4);
+}
+
+TEST(GPSearch, RandomStartsOnFertility)
+{
+  Mesh m;
+  if(!load("fertility_3357q.off", m)) return;
+  Tally t;
+  random_starts(m, "fertility_3357q", 3000, 20110401u, t);
+  EXPECT_GT(t.found, t.starts / 4);
+}
+
+TEST(GPSearch, RandomStartsOnBotijo)
+{
+  Mesh m;
+  if(!load("botijo_miq_qex_1056q.obj", m)) return;
+  Tally t;
+  random_starts(m, "botijo_miq_qex_1056q", 2000, 7u, t);
+  EXPECT_GT(t.found, t.starts / 10);
+}
+
+TEST(GPSearch, RandomStartsOnHalftunnel)
+{
+  Mesh m;
+  if(!load("halftunnel_784q_bnd.off", m)) return;
+  Tally t;
+  random_starts(m, "halftunnel_784q_bnd", 2000, 11u, t);
+  EXPECT_GT(t.found, 0u);
+}
+
+TEST(GPSearch, SequencesOfOperatorsOnFertility)
+{
+  // Link-condition failures show up on thin handles after many collapses (notes): apply
+  // operators one after the other and check the mesh after each.
+  Mesh m;
+  if(!load("fertility_3357q.off", m)) return;
+  std::mt19937 rng(3);
+  std::size_t applied = 0, attempts = 0;
+  while(applied < 60 && attempts < 2000) {
+    ++attempts;
+    const Snapshot before = snapshot(m);
+    std::vector<halfedge_descriptor> hs(halfedges(m).begin(), halfedges(m).end());
+    QMS::GP_operator_finder<Mesh> finder(m);
+    const halfedge_descriptor h = hs[std::uniform_int_distribution<std::size_t>(0, hs.size() - 1)(rng)];
+    const auto op = finder.find(h, kOps[std::uniform_int_distribution<int>(0, 2)(rng)]);
+    if(!op) continue;
+    const auto r = finder.execute(*op);
+    ASSERT_TRUE(r) << "operator " << applied << ": " << QMS::to_string(r.status);
+    ASSERT_EQ(check_result(m, before, op->predicted_removed_faces), "") << "after operator " << applied;
+    m.collect_garbage();
+    ++applied;
+  }
+  std::printf("[gp] fertility sequence: %zu operators applied in %zu attempts, %zu quads left\n", applied,
+              attempts, std::size_t(m.number_of_faces()));
+  EXPECT_EQ(applied, 60u);
+}
+
+// ---------------------------------------------------------------------------------------
+// Cube with a shifted side band (Figure 1(b)): a straight shift ring untwists the helix
+// ---------------------------------------------------------------------------------------
+
+TEST(GPExecution, ShiftRingAroundBandRowGivesTheSixPatchCube)
+{
+  Mesh m;
+  QMS::make_quad_cube(8, m, 1);
+  const Snapshot before = snapshot(m);
+  ASSERT_EQ(before.faces, 384u);
+  const std::size_t patches_before = number_of_patches(m);
+  EXPECT_GT(patches_before, 6u);
+  auto is_band_face = [&](face_descriptor f) {
+    double zmin = 1e9, zmax = -1e9;
+    for(vertex_descriptor v : vertices_around_face(halfedge(f, m), m)) {
+      zmin = (std::min)(zmin, m.point(v).z());
+      zmax = (std::max)(zmax, m.point(v).z());
+    }
+    return zmax > zmin;
+  };
+  // Band rows: straight dual loops of 32 band faces crossing non-horizontal edges.
+  std::set<std::size_t> seen_rings;
+  std::size_t rings = 0, sr_six = 0, sl_six = 0;
+  std::map<std::size_t, std::size_t> patch_histogram;
+  for(halfedge_descriptor h : halfedges(m)) {
+    if(is_border(h, m) || m.point(source(h, m)).z() == m.point(target(h, m)).z()) continue;
+    const auto loop = QMS::poly_chord(m, h);
+    if(loop.size() != 32) continue;
+    bool band = true;
+    for(halfedge_descriptor x : loop) band = band && is_band_face(face(x, m));
+    if(!band || !seen_rings.insert(std::size_t(*std::min_element(loop.begin(), loop.end()))).second) continue;
+    ++rings;
+    for(Op s : {Op::shift_left, Op::shift_right}) {
+      Mesh c = m;
+      QMS::GP_operator<Mesh> op;
+      for(halfedge_descriptor x : loop) op.steps.push_back(Step{x, s});
+      const auto r = QMS::execute_gp_operator(c, op);
+      ASSERT_TRUE(r) << QMS::to_string(r.status);
+      ASSERT_EQ(check_result(c, before, 0), "");
+      const std::size_t p = number_of_patches(c);
+      ++patch_histogram[p];
+      if(p == 6) ++(s == Op::shift_right ? sr_six : sl_six);
+    }
+  }
+  EXPECT_EQ(rings, 16u) << "8 band rows, walked both ways";
+  std::printf("[gp] cube 8 band shift 1: %zu patches before; shift rings give", patches_before);
+  for(const auto& p : patch_histogram) std::printf(" %zu patches x%zu", p.first, p.second);
+  std::printf("; 6-patch cube from %zu shift-right and %zu shift-left rings\n", sr_six, sl_six);
+  EXPECT_GT(sr_six, 0u);
+}
