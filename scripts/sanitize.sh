@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (issue 8): configures
+# build-asan with -fsanitize=address,undefined -fno-sanitize-recover=undefined -O1 -g (CGAL
+# assertions on: no NDEBUG), builds the CLI and every test_* target and runs them with ctest.
+# Any sanitizer report fails the run.
+#   SANITIZE_JOBS=1 bash scripts/sanitize.sh          # build/test parallelism (default nproc)
+#   SANITIZE_CTEST_EXCLUDE='GpOperators\.Soak' ...    # extra ctest -E regex for tests too slow
+#                                                      # under ASan (consumer_project is always out)
+#   SANITIZE_CTEST_ARGS='-R BadInput' ...             # more ctest arguments
+#   SANITIZE_TARGETS='test_robustness' ...            # only these test targets
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+build=${SANITIZE_BUILD_DIR:-build-asan}
+jobs=${SANITIZE_JOBS:-$(nproc)}
+flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -O1 -g"
+start=$(date +%s)
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$flags" \
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+  -DQMS_BUILD_BENCHMARKS=OFF -DQMS_BUILD_EXAMPLES=OFF -DQMS_BUILD_TOOLS=ON > /dev/null
+targets=${SANITIZE_TARGETS:-$(cd test/Quad_mesh_structure && ls test_*.cpp | sed 's/\.cpp$//' | tr '\n' ' ')}
+echo "sanitize: building quad_mesh_structure $targets (-j$jobs)"
+# one target per call: a failing compile names its target
+for t in quad_mesh_structure $targets; do
+  cmake --build "$build" -j"$jobs" --target "$t"
+done
+echo "sanitize: built in $(( $(date +%s) - start )) s"
+exclude='^consumer_project$|_NOT_BUILT$'
+[ -n "${SANITIZE_CTEST_EXCLUDE:-}" ] && exclude="$exclude|$SANITIZE_CTEST_EXCLUDE"
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+cd "$build"
+run_start=$(date +%s)
+# shellcheck disable=SC2086
+ctest --output-on-failure -j"$jobs" -E "$exclude" --timeout 900 ${SANITIZE_CTEST_ARGS:-}
+echo "sanitize: tests passed in $(( $(date +%s) - run_start )) s; total $(( $(date +%s) - start )) s"
