@@ -9,7 +9,9 @@
 // width does not depend on the renderer or the resolution.
 //
 // usage: base_complex_figure PATCHES.ply OUT.vtk [--line-width F] [--mesh-line-width F]
-//   widths are fractions of the mean edge length (defaults 0.16 and 0.035; 0 disables)
+//   widths are fractions of the bounding-box diagonal (defaults 0.004 and 0.0012; 0 disables
+//   a kind of line), capped at 0.25 and 0.06 of the mean edge length so that lines never
+//   hide the quads of a dense mesh
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -18,6 +20,7 @@
 #include <CGAL/IO/Color.h>
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -115,7 +118,7 @@ int main(int argc, char** argv)
     std::cerr << "usage: base_complex_figure PATCHES.ply OUT.vtk [--line-width F] [--mesh-line-width F]\n";
     return 64;
   }
-  double line_width = 0.16, mesh_line_width = 0.035;
+  double line_width = 0.004, mesh_line_width = 0.0012;
   for(int i = 3; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--line-width" && i + 1 < argc) line_width = parse_width(argv[++i], "--line-width");
@@ -145,6 +148,11 @@ int main(int argc, char** argv)
   double mean = 0;
   for(auto e : m.edges()) mean += std::sqrt(CGAL::squared_distance(m.point(m.vertex(e, 0)), m.point(m.vertex(e, 1))));
   mean /= double(m.number_of_edges());
+  const CGAL::Bbox_3 box = CGAL::bbox_3(m.points().begin(), m.points().end());
+  const double diag = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                CGAL::square(box.zmax() - box.zmin()));
+  const double line_r = 0.5 * (std::min)(line_width * diag, 0.25 * mean);
+  const double mesh_r = 0.5 * (std::min)(mesh_line_width * diag, 0.06 * mean);
 
   Vtk vtk;
   std::vector<std::size_t> vid(m.number_of_vertices());
@@ -157,7 +165,9 @@ int main(int argc, char** argv)
     for(auto v : vertices_around_face(m.halfedge(f), m)) c.push_back(vid[v]);
     const CGAL::IO::Color col = fcolor.first[f];
     vtk.cells.push_back(c);
-    vtk.colors.push_back({col.red() / 255., col.green() / 255., col.blue() / 255.});
+    // Lightened towards white: the renderer's shading darkens them again.
+    auto light = [](unsigned char c) { return 1. - 0.6 * (1. - c / 255.); };
+    vtk.colors.push_back({light(col.red()), light(col.green()), light(col.blue())});
   }
   std::size_t nb_lines = 0;
   const std::array<double, 3> dark = {0.08, 0.06, 0.06}, grey = {0.35, 0.35, 0.35};
@@ -171,10 +181,10 @@ int main(int argc, char** argv)
     const auto p = m.source(h), q = m.target(h);
     const Vector n = vnormal[p] + vnormal[q];
     if(cut && line_width > 0) {
-      vtk.tube(m.point(p), m.point(q), n, 0.5 * line_width * mean, dark);
+      vtk.tube(m.point(p), m.point(q), n, line_r, dark);
       ++nb_lines;
     } else if(!cut && mesh_line_width > 0) {
-      vtk.tube(m.point(p), m.point(q), n, 0.5 * mesh_line_width * mean, grey);
+      vtk.tube(m.point(p), m.point(q), n, mesh_r, grey);
     }
   }
   if(!vtk.write(argv[2])) {
