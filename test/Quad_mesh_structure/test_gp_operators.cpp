@@ -371,6 +371,16 @@ struct Tally
   }
 };
 
+void print_statistics(const QMS::GP_search_statistics& s)
+{
+  std::printf("[gp]     %zu BFS for %zu calls; rejected: %zu by post-evaluation, %zu by trial execution",
+              s.searches, s.calls, s.post_evaluation_rejections, s.trial_rejections);
+  for(int k = 0; k < 16; ++k)
+    if(s.trial_rejections_by_status[k])
+      std::printf(" [%s: %zu]", QMS::to_string(QMS::GP_execution_status(k)), s.trial_rejections_by_status[k]);
+  std::printf("; %zu backtracks\n", s.backtracks);
+}
+
 template <class Finder>
 void try_start(Mesh& m, Finder& finder, const Snapshot& before, halfedge_descriptor h, Op op, Tally& t,
                bool execute = true)
@@ -407,6 +417,7 @@ void exhaustive(Mesh& m, const char* name, Tally& t)
     for(Op op : kOps) try_start(m, finder, before, h, op, t);
   EXPECT_TRUE(connectivity(m) == c0) << name << ": searching changed the mesh";
   t.print(name);
+  print_statistics(finder.statistics());
   EXPECT_EQ(t.violations, 0u) << name;
 }
 
@@ -422,6 +433,7 @@ void random_starts(Mesh& m, const char* name, std::size_t n, unsigned seed, Tall
   for(std::size_t i = 0; i < n; ++i) try_start(m, finder, before, hs[pick(rng)], kOps[state(rng)], t);
   EXPECT_TRUE(connectivity(m) == c0) << name << ": searching changed the mesh";
   t.print(name);
+  print_statistics(finder.statistics());
   EXPECT_EQ(t.violations, 0u) << name;
 }
 
@@ -605,4 +617,312 @@ TEST(GPExecution, ShiftRingAroundBandRowGivesTheSixPatchCube)
   for(const auto& p : patch_histogram) std::printf(" %zu patches x%zu", p.first, p.second);
   std::printf("; 6-patch cube from %zu shift-right and %zu shift-left rings\n", sr_six, sl_six);
   EXPECT_GT(sr_six, 0u);
+}
+
+// ---------------------------------------------------------------------------------------
+// Strong guarantee
+// ---------------------------------------------------------------------------------------
+
+TEST(GPExecution, RefusedOperatorsLeaveTheMeshUntouched)
+{
+  {
+    // Shifting the same edge twice is not realizable: the second step's halfedge is no
+    // longer in the face the walker stands in.
+    Mesh m;
+    QMS::make_quad_torus(12, 8, m);
+    const Connectivity c0 = connectivity(m);
+    QMS::GP_operator<Mesh> op;
+    const halfedge_descriptor h = torus_up(m, 12, 8, 1, 1);
+    op.steps = {Step{h, Op::shift_left}, Step{h, Op::shift_left}};
+    const auto r = QMS::execute_gp_operator(m, op);
+    EXPECT_EQ(r.status, QMS::GP_execution_status::not_realizable);
+    EXPECT_EQ(r.failed_step, 1u);
+    EXPECT_TRUE(connectivity(m) == c0);
+  }
+  {
+    // Collapsing a column of a 3-column torus leaves two columns glued twice to each other:
+    // the link condition fails at the last collapses and nothing may change.
+    Mesh m;
+    QMS::make_quad_torus(3, 4, m);
+    const Connectivity c0 = connectivity(m);
+    QMS::GP_operator<Mesh> op;
+    op.steps = build_path(m, torus_up(m, 3, 4, 0, 0), {{QMS::Turn::straight, Op::collapse, 4}});
+    op.predicted_removed_faces = 4;
+    const auto r = QMS::execute_gp_operator(m, op);
+    EXPECT_FALSE(r);
+    EXPECT_EQ(r.status, QMS::GP_execution_status::link_condition) << QMS::to_string(r.status);
+    EXPECT_TRUE(connectivity(m) == c0);
+    // And the search never offers it.
+    QMS::GP_operator_finder<Mesh> finder(m);
+    const auto found = finder.find(torus_up(m, 3, 4, 0, 0), Op::collapse);
+    if(found) {
+      Mesh c = m;
+      const auto e = QMS::execute_gp_operator(c, *found);
+      EXPECT_TRUE(e) << QMS::to_string(e.status);
+    }
+    EXPECT_TRUE(connectivity(m) == c0);
+  }
+  {
+    // A wrong prediction is refused too.
+    Mesh m;
+    QMS::make_quad_torus(12, 8, m);
+    const Connectivity c0 = connectivity(m);
+    QMS::GP_operator<Mesh> op;
+    op.steps = build_path(m, torus_up(m, 12, 8, 3, 0), {{QMS::Turn::straight, Op::collapse, 8}});
+    op.predicted_removed_faces = 7;
+    EXPECT_EQ(QMS::execute_gp_operator(m, op).status, QMS::GP_execution_status::wrong_face_count);
+    EXPECT_TRUE(connectivity(m) == c0);
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Forbidden operations: features, frozen elements, singularity merges
+// ---------------------------------------------------------------------------------------
+
+TEST(GPSearch, FeatureEdgesAreNeverShiftedNorFeatureLinesMerged)
+{
+  Mesh m;
+  if(!load("fandisk_qex_897q.obj", m)) return;
+  auto feature = m.add_property_map<edge_descriptor, bool>("e:feature", false).first;
+  std::size_t nfeat = 0;
+  for(edge_descriptor e : edges(m)) {
+    const halfedge_descriptor h = halfedge(e, m);
+    if(is_border(e, m)) continue;
+    const auto n0 = CGAL::Polygon_mesh_processing::compute_face_normal(face(h, m), m);
+    const auto n1 = CGAL::Polygon_mesh_processing::compute_face_normal(face(opposite(h, m), m), m);
+    if(n0 * n1 < std::cos(40. * CGAL_PI / 180.)) { put(feature, e, true); ++nfeat; }
+  }
+  ASSERT_GT(nfeat, 50u);
+  std::vector<char> on_feature(m.num_vertices(), 0);
+  for(edge_descriptor e : edges(m))
+    if(get(feature, e)) on_feature[std::size_t(source(e, m))] = on_feature[std::size_t(target(e, m))] = 1;
+
+  const auto np = QMS::parameters::edge_is_feature_map(feature);
+  QMS::GP_operator_finder<Mesh> finder(m, np);
+  const Snapshot before = snapshot(m);
+  std::vector<halfedge_descriptor> hs(halfedges(m).begin(), halfedges(m).end());
+  std::mt19937 rng(5);
+  std::size_t found = 0, excluded = 0, bad = 0;
+  for(int i = 0; i < 1500; ++i) {
+    const halfedge_descriptor h = hs[std::uniform_int_distribution<std::size_t>(0, hs.size() - 1)(rng)];
+    const Op op = kOps[i % 3];
+    const auto r = finder.find(h, op);
+    if(op != Op::collapse && get(feature, edge(h, m))) {
+      EXPECT_FALSE(r) << "a shift of a feature edge was accepted as start";
+      ++excluded;
+    }
+    if(!r) continue;
+    ++found;
+    for(const Step& s : r->steps) {
+      const edge_descriptor e = edge(s.halfedge, m);
+      if(s.operation != Op::collapse && get(feature, e)) ++bad;
+      if(s.operation == Op::collapse && !get(feature, e) && on_feature[std::size_t(source(s.halfedge, m))] &&
+         on_feature[std::size_t(target(s.halfedge, m))])
+        ++bad;
+    }
+    Mesh c = m;
+    auto cfeature = c.property_map<edge_descriptor, bool>("e:feature").first;
+    const auto res = QMS::execute_gp_operator(c, *r, QMS::parameters::edge_is_feature_map(cfeature));
+    ASSERT_TRUE(res) << QMS::to_string(res.status);
+    ASSERT_EQ(check_result(c, before, r->predicted_removed_faces), "");
+  }
+  std::printf("[gp] fandisk with %zu feature edges: %zu of 1500 starts found an operator, %zu feature-shift starts refused\n",
+              nfeat, found, excluded);
+  EXPECT_EQ(bad, 0u);
+  EXPECT_GT(found, 300u);
+  EXPECT_GT(excluded, 0u);
+}
+
+TEST(GPSearch, FrozenEdgesAndVerticesAreNeverTouched)
+{
+  Mesh m;
+  if(!load("duck_miq8_qex_267q.obj", m)) return;
+  auto frozen_e = m.add_property_map<edge_descriptor, bool>("e:frozen", false).first;
+  auto frozen_v = m.add_property_map<vertex_descriptor, bool>("v:frozen", false).first;
+  std::mt19937 rng(9);
+  for(edge_descriptor e : edges(m)) put(frozen_e, e, std::uniform_int_distribution<int>(0, 9)(rng) == 0);
+  for(vertex_descriptor v : vertices(m)) put(frozen_v, v, std::uniform_int_distribution<int>(0, 19)(rng) == 0);
+  const auto np = QMS::parameters::edge_is_frozen_map(frozen_e, CGAL::parameters::vertex_is_constrained_map(frozen_v));
+  QMS::GP_operator_finder<Mesh> finder(m, np);
+  const Snapshot before = snapshot(m);
+  std::size_t found = 0, bad = 0;
+  for(halfedge_descriptor h : halfedges(m))
+    for(Op op : kOps) {
+      const auto r = finder.find(h, op);
+      if(!r) continue;
+      ++found;
+      for(const Step& s : r->steps) {
+        if(get(frozen_e, edge(s.halfedge, m))) ++bad;
+        if(get(frozen_v, source(s.halfedge, m)) || get(frozen_v, target(s.halfedge, m))) ++bad;
+      }
+      if(found % 7 != 0) continue; // executing a sample keeps the test fast; all are trial-executed
+      Mesh c = m;
+      const auto res = QMS::execute_gp_operator(c, *r, np);
+      ASSERT_TRUE(res) << QMS::to_string(res.status);
+      // Frozen vertices keep position and valence (indices are stable before collect_garbage).
+      for(vertex_descriptor v : vertices(m))
+        if(get(frozen_v, v)) {
+          ASSERT_FALSE(c.is_removed(v));
+          EXPECT_EQ(c.point(v), m.point(v));
+          EXPECT_EQ(degree(v, c), degree(v, m));
+        }
+      ASSERT_EQ(check_result(c, before, r->predicted_removed_faces), "");
+    }
+  std::printf("[gp] duck with frozen edges/vertices: %zu operators found\n", found);
+  EXPECT_EQ(bad, 0u);
+  EXPECT_GT(found, 100u);
+}
+
+TEST(GPSearch, SingularityMergesOnlyWhenAllowed)
+{
+  Mesh m;
+  if(!load("duck_miq8_qex_267q.obj", m)) return;
+  const Snapshot before = snapshot(m);
+  QMS::GP_operator_finder<Mesh> strict(m);
+  QMS::GP_operator_finder<Mesh> lax(m, QMS::parameters::allow_singularity_merges(true));
+  std::size_t found_strict = 0, found_lax = 0, merged = 0;
+  for(halfedge_descriptor h : halfedges(m)) {
+    const bool direct = QMS::is_singular_vertex(source(h, m), m) && QMS::is_singular_vertex(target(h, m), m);
+    if(direct && !is_border(h, m)) EXPECT_FALSE(strict.is_allowed(h, Op::collapse));
+    if(strict.find(h, Op::collapse)) ++found_strict;
+    const auto r = lax.find(h, Op::collapse);
+    if(!r) continue;
+    ++found_lax;
+    Mesh c = m;
+    const auto res = QMS::execute_gp_operator(c, *r, QMS::parameters::allow_singularity_merges(true));
+    ASSERT_TRUE(res) << QMS::to_string(res.status);
+    c.collect_garbage();
+    ASSERT_TRUE(CGAL::is_valid_polygon_mesh(c));
+    for(face_descriptor f : faces(c)) ASSERT_EQ(degree(f, c), 4u);
+    ASSERT_EQ(euler(c), before.euler);
+    if(QMS::singular_valences(c) != before.singular) ++merged;
+  }
+  std::printf("[gp] duck collapse starts: %zu operators without, %zu with singularity merges (%zu merged)\n",
+              found_strict, found_lax, merged);
+  EXPECT_GE(found_lax, found_strict);
+  EXPECT_GT(merged, 0u);
+}
+
+// ---------------------------------------------------------------------------------------
+// Closing an open path (Section 2.5, step 4)
+// ---------------------------------------------------------------------------------------
+
+TEST(GPSearch, ClosingAnOpenPath)
+{
+  Mesh m;
+  QMS::make_quad_torus(12, 8, m);
+  const Snapshot before = snapshot(m);
+  QMS::GP_operator_finder<Mesh> finder(m);
+  const std::vector<Step> D = build_path(m, torus_up(m, 12, 8, 4, 0), {{QMS::Turn::straight, Op::shift_right, 3}});
+  {
+    const auto op = finder.close(D, std::vector<Step>());
+    ASSERT_TRUE(op);
+    ASSERT_GE(op->steps.size(), D.size());
+    for(std::size_t i = 0; i < D.size(); ++i) {
+      EXPECT_EQ(op->steps[i].halfedge, D[i].halfedge);
+      EXPECT_EQ(op->steps[i].operation, D[i].operation);
+    }
+    EXPECT_TRUE(is_automaton_cycle(m, op->steps));
+    EXPECT_EQ(op->steps.size(), 8u) << "the rest of the straight shift ring is the shortest closure";
+    Mesh c = m;
+    ASSERT_TRUE(QMS::execute_gp_operator(c, *op));
+    EXPECT_EQ(check_result(c, before, op->predicted_removed_faces), "");
+  }
+  {
+    // Forbid the straight continuation: the closure must detour and never use a forbidden step.
+    const std::vector<Step> rest = build_path(m, D.back().halfedge, {{QMS::Turn::straight, Op::shift_right, 6}});
+    const std::vector<Step> forbidden(rest.begin() + 1, rest.end());
+    const auto op = finder.close(D, forbidden);
+    ASSERT_TRUE(op) << "status " << int(finder.last_status());
+    for(const Step& s : op->steps)
+      for(const Step& f : forbidden)
+        EXPECT_FALSE(s.halfedge == f.halfedge && s.operation == f.operation);
+    EXPECT_TRUE(is_automaton_cycle(m, op->steps));
+    Mesh c = m;
+    ASSERT_TRUE(QMS::execute_gp_operator(c, *op));
+    EXPECT_EQ(check_result(c, before, op->predicted_removed_faces), "");
+  }
+  {
+    // Not a path of the graph: a shift-left step followed by a left turn.
+    std::vector<Step> bad = {D[0], Step{QMS::next_dual_halfedge(D[0].halfedge, QMS::Turn::left, m), Op::shift_left}};
+    bad[0].operation = Op::shift_left;
+    EXPECT_FALSE(finder.close(bad, std::vector<Step>()));
+    EXPECT_EQ(finder.last_status(), QMS::GP_search_status::invalid_prefix);
+  }
+}
+
+TEST(GPSearch, ClosingPartialBandRingsOnTheShiftedCube)
+{
+  Mesh m;
+  QMS::make_quad_cube(8, m, 1);
+  const Snapshot before = snapshot(m);
+  QMS::GP_operator_finder<Mesh> finder(m);
+  std::size_t closed = 0, tried = 0;
+  for(halfedge_descriptor h : halfedges(m)) {
+    if(is_border(h, m) || m.point(source(h, m)).z() == m.point(target(h, m)).z()) continue;
+    const auto loop = QMS::poly_chord(m, h);
+    if(loop.size() != 32 || tried >= 24) continue;
+    ++tried;
+    std::vector<Step> D;
+    for(std::size_t i = 0; i < 6; ++i) D.push_back(Step{loop[i], Op::shift_right});
+    const auto op = finder.close(D, std::vector<Step>());
+    if(!op) continue;
+    ++closed;
+    EXPECT_TRUE(is_automaton_cycle(m, op->steps));
+    Mesh c = m;
+    const auto r = QMS::execute_gp_operator(c, *op);
+    ASSERT_TRUE(r) << QMS::to_string(r.status);
+    EXPECT_EQ(check_result(c, before, op->predicted_removed_faces), "");
+  }
+  std::printf("[gp] shifted cube: %zu of %zu partial band rings closed\n", closed, tried);
+  EXPECT_GT(closed, 0u);
+}
+
+// ---------------------------------------------------------------------------------------
+// Poly-chord collapse
+// ---------------------------------------------------------------------------------------
+
+TEST(PolyChordCollapse, TorusAndRealMeshes)
+{
+  {
+    Mesh m;
+    QMS::make_quad_torus(12, 8, m);
+    const Snapshot before = snapshot(m);
+    const auto r = QMS::collapse_poly_chord(m, torus_up(m, 12, 8, 0, 0));
+    ASSERT_TRUE(r) << QMS::to_string(r.status);
+    EXPECT_EQ(r.removed_faces, 8u);
+    EXPECT_EQ(check_result(m, before, 8), "");
+    EXPECT_EQ(m.number_of_faces(), 88u);
+  }
+  {
+    Mesh m;
+    QMS::make_quad_grid(4, 4, m);
+    EXPECT_TRUE(QMS::poly_chord(m, *halfedges(m).begin()).empty()) << "open poly-chords are not collapsible";
+  }
+  for(const char* name : {"fertility_3357q.off", "botijo_miq_qex_1056q.obj", "fandisk_qex_897q.obj"}) {
+    Mesh m;
+    if(!load(name, m)) continue;
+    const Snapshot before = snapshot(m);
+    std::vector<halfedge_descriptor> hs(halfedges(m).begin(), halfedges(m).end());
+    std::mt19937 rng(17);
+    std::size_t closed = 0, collapsible = 0, self_intersecting = 0;
+    for(int i = 0; i < 150; ++i) {
+      const halfedge_descriptor h = hs[std::uniform_int_distribution<std::size_t>(0, hs.size() - 1)(rng)];
+      const auto loop = QMS::poly_chord(m, h);
+      if(loop.empty()) continue;
+      ++closed;
+      const auto op = QMS::poly_chord_collapse_operator(m, h);
+      if(!op) continue;
+      ++collapsible;
+      EXPECT_EQ(op->number_of_collapses(), op->steps.size());
+      if(op->predicted_removed_faces < op->steps.size()) ++self_intersecting;
+      Mesh c = m;
+      const auto r = QMS::execute_gp_operator(c, *op);
+      ASSERT_TRUE(r) << QMS::to_string(r.status);
+      ASSERT_EQ(check_result(c, before, op->predicted_removed_faces), "") << name;
+    }
+    std::printf("[gp] %s: %zu closed poly-chords of 150 samples, %zu collapsible (%zu self-intersecting)\n",
+                name, closed, collapsible, self_intersecting);
+    EXPECT_GT(collapsible, 0u) << name;
+  }
 }

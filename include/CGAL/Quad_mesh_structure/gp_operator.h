@@ -65,6 +65,18 @@ struct GP_execution_result
   explicit operator bool() const { return status == GP_execution_status::success; }
 };
 
+/// Counters a `GP_operator_finder` accumulates over all its searches.
+struct GP_search_statistics
+{
+  std::size_t calls = 0;                       ///< `find()` and `close()` calls
+  std::size_t searches = 0;                    ///< breadth-first searches
+  std::size_t post_evaluation_rejections = 0;  ///< cycles the face-visit rule rejected
+  std::size_t trial_rejections = 0;            ///< post-evaluated cycles a trial execution rejected
+  std::size_t backtracks = 0;                  ///< prefix vertices given up because no cycle continued them
+  /// trial rejections by `GP_execution_status`
+  std::size_t trial_rejections_by_status[16] = {};
+};
+
 /// Why the last search of a `GP_operator_finder` ended without an operator.
 enum class GP_search_status {
   found = 0,
@@ -198,6 +210,8 @@ public:
   std::size_t last_number_of_searches() const { return m_searches; }
   /// Trial executions that rejected a post-evaluated cycle in the last call.
   std::size_t last_number_of_rejected_trials() const { return m_rejected_trials; }
+  /// Counters over all calls since construction.
+  const GP_search_statistics& statistics() const { return m_stats; }
 
   /// Executes `op` (found on the current mesh state) with the strong guarantee; see
   /// `execute_gp_operator()`. The finder must be rebuilt afterwards.
@@ -287,6 +301,7 @@ private:
   {
     m_searches = 0;
     m_rejected_trials = 0;
+    ++m_stats.calls;
     std::vector<std::size_t> path, cycle;
     // Gives up the cycle from position `cut` on and excludes the vertex there; false if
     // that would eat into the mandatory prefix.
@@ -299,11 +314,13 @@ private:
     while(true) {
       if(m_searches >= m_max_searches) { m_status = GP_search_status::search_limit; return std::nullopt; }
       ++m_searches;
+      ++m_stats.searches;
       m_search->set_prefix(prefix);
       if(!m_search->bgl_shortest_path(prefix.back(), prefix.front(), path)) {
         if(prefix.size() > mandatory) { // backtrack: this vertex leads nowhere
           m_search->forbid(prefix.back());
           prefix.pop_back();
+          ++m_stats.backtracks;
           continue;
         }
         m_status = GP_search_status::no_cycle;
@@ -314,6 +331,7 @@ private:
       long predicted = 0;
       const std::size_t k = m_search->post_evaluate(cycle, predicted);
       if(k != internal::gp_npos) {
+        ++m_stats.post_evaluation_rejections;
         // Visit k enters a face it may not enter: drop step k (or, inside the mandatory
         // prefix, the step leaving that face).
         const std::size_t cut = k < mandatory ? k + 1 : k;
@@ -332,6 +350,8 @@ private:
         return op;
       }
       ++m_rejected_trials;
+      ++m_stats.trial_rejections;
+      ++m_stats.trial_rejections_by_status[std::size_t(r.status) & 15];
       // A step failed: keep what executed, exclude the failing step. A final check failed:
       // exclude the closing step.
       const std::size_t cut = (std::min)(r.failed_step, cycle.size() - 1);
@@ -345,6 +365,7 @@ private:
   std::size_t m_max_searches = 64;
   GP_search_status m_status = GP_search_status::found;
   std::size_t m_searches = 0, m_rejected_trials = 0;
+  GP_search_statistics m_stats;
   std::vector<std::pair<halfedge_descriptor, halfedge_descriptor> > m_glued;
 };
 

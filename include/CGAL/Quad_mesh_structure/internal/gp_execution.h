@@ -173,6 +173,7 @@ private:
   {
     std::vector<unsigned>* arrays[] = {&m_h_saved, &m_h_dead, &m_h_alias, &m_v_saved, &m_v_dead, &m_f_saved, &m_f_dead};
     m_e = m_epoch.next(arrays, 7);
+    m_merged_singularities = false;
     clear_lists();
   }
   void clear_lists()
@@ -343,8 +344,10 @@ private:
     std::uint8_t& fg = m_v_dyn[m_c.vi(gone)];
     if((fk & gp_v_frozen) || (fg & gp_v_frozen) || (m_c.hflags[m_c.hi(h)] & gp_h_frozen))
       return GP_execution_status::frozen_element;
-    if((fk & gp_v_singular) && (fg & gp_v_singular) && !m_c.allow_singularity_merges)
-      return GP_execution_status::singularity_merge;
+    if((fk & gp_v_singular) && (fg & gp_v_singular)) {
+      if(!m_c.allow_singularity_merges) return GP_execution_status::singularity_merge;
+      m_merged_singularities = true; // the valences legitimately change
+    }
     if((fk & gp_v_feature) && (fg & gp_v_feature) && !(m_c.hflags[m_c.hi(h)] & gp_h_feature))
       return GP_execution_status::feature_merge;
     if(!link_condition(h))
@@ -425,13 +428,15 @@ private:
     const face_descriptor A0 = face(steps[0].halfedge, g);
     if(A0 == GT::null_face()) return fail(GP_execution_status::not_realizable, 0);
     face_descriptor W = A0; // the face the walker stands in
-    halfedge_descriptor previous = GT::null_halfedge();
+    halfedge_descriptor previous = GT::null_halfedge(), previous_original = GT::null_halfedge();
     for(std::size_t i = 0; i < n; ++i) {
       const halfedge_descriptor h = resolve(steps[i].halfedge);
       const Atomic_operation op = steps[i].operation;
       // The second, orthogonal pass through a face removed by a straight collapse: the face
       // is gone and its side edges are one, so the step names the edge just operated on.
-      if(i > 0 && h == previous) { ++r.skipped_steps; continue; }
+      // Only gluing can make two different steps name one edge; the same step twice is not
+      // realizable and is caught below.
+      if(i > 0 && h == previous && steps[i].halfedge != previous_original) { ++r.skipped_steps; continue; }
       if(dead(h) || face(h, g) != W) return fail(GP_execution_status::not_realizable, i);
       const halfedge_descriptor t = opposite(h, g);
       const face_descriptor B = face(t, g);
@@ -468,6 +473,7 @@ private:
         ++r.removed_faces;
       }
       previous = h;
+      previous_original = steps[i].halfedge;
       W = B;
     }
     if(predicted >= 0 && long(r.removed_faces) != predicted)
@@ -531,13 +537,14 @@ private:
     }
     std::sort(m_before.begin(), m_before.end());
     std::sort(m_after.begin(), m_after.end());
-    if(m_before != m_after) return GP_execution_status::singularities_changed;
+    if(m_before != m_after && !m_merged_singularities) return GP_execution_status::singularities_changed;
     return GP_execution_status::success;
   }
 
   Context& m_c;
   Epoch m_epoch, m_fan_epoch;
   unsigned m_e = 0;
+  bool m_merged_singularities = false;
   std::vector<unsigned> m_h_saved, m_h_dead, m_h_alias, m_h_fan, m_v_saved, m_v_dead, m_f_saved, m_f_dead;
   std::vector<Saved_halfedge> m_h_data;
   std::vector<halfedge_descriptor> m_alias_to;
