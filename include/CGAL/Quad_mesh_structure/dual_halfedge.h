@@ -44,9 +44,10 @@ entered_face(typename boost::graph_traits<FaceGraph>::halfedge_descriptor h, con
 /// The dual halfedge that continues `h` through the entered quad with `turn`, or the
 /// null halfedge when `h` leads onto the boundary (nothing to enter).
 ///
-/// If the entered quad is `B = [L, R, R', L']` (`L` and `R` the left and right vertices of `h`),
-/// `Turn::straight` returns the halfedge `R' -> L'`, `Turn::left` the halfedge `L' -> L` and
-/// `Turn::right` the halfedge `R -> R'`, each the dual halfedge that leaves `B`.
+/// If the entered quad is <code>B = [L, R, R2, L2]</code> in counter-clockwise order (`L` and
+/// `R` the left and right vertices of `h`), `Turn::straight` returns the halfedge from `R2` to
+/// `L2`, `Turn::left` the halfedge from `L2` to `L` and `Turn::right` the halfedge from `R` to
+/// `R2`, each the dual halfedge that leaves `B`.
 ///
 /// \tparam FaceGraph a model of `FaceGraph` whose faces are quadrilaterals
 /// \param h a dual halfedge (a halfedge of the face the walker leaves)
