@@ -21,6 +21,7 @@ enum maximum_number_of_operations_t { maximum_number_of_operations };
 enum number_of_smoothing_iterations_t { number_of_smoothing_iterations };
 enum repair_polygon_soup_t { repair_polygon_soup };
 enum edge_is_frozen_t { edge_is_frozen };
+enum face_loss_weight_t { face_loss_weight };
 } // namespace internal_np
 
 /// \ingroup PkgQuadMeshStructureNamedParameters
@@ -74,6 +75,10 @@ CGAL_QMS_NAMED_PARAMETER(repair_polygon_soup_t, repair_polygon_soup)
 /// A property map with key type `edge_descriptor` and value type `bool`: `true` for edges
 /// that no atomic operation of a GP-operator may shift or collapse. Default: no frozen edge.
 CGAL_QMS_NAMED_PARAMETER(edge_is_frozen_t, edge_is_frozen_map)
+
+/// `double`: how many base-complex patches one removed quad costs when the optimizer ranks
+/// GP-operators.
+CGAL_QMS_NAMED_PARAMETER(face_loss_weight_t, face_loss_weight)
 
 #undef CGAL_QMS_NAMED_PARAMETER
 
