@@ -365,8 +365,9 @@ public:
     while(pos_ < d_.size()) {
       std::size_t e = d_.find('\n', pos_);
       if(e == std::string::npos) e = d_.size();
-      std::size_t c = d_.find('#', pos_);
-      split_tokens(d_, pos_, (c < e ? c : e), tokens);
+      const void* hash = std::memchr(d_.data() + pos_, '#', e - pos_);
+      const std::size_t c = hash ? std::size_t(static_cast<const char*>(hash) - d_.data()) : e;
+      split_tokens(d_, pos_, c, tokens);
       pos_ = e + 1;
       ++line_;
       if(!tokens.empty() || !skip_empty)
@@ -835,29 +836,32 @@ inline Mesh_check check_ply(const std::string& d)
   for(const Element& el : elements)
     for(std::size_t i = 0; i < el.count; ++i)
       for(const Property& p : el.props) {
-        std::ostringstream where;
-        where << "PLY element '" << el.name << "' " << i << " of " << el.count << ", property '" << p.name << "'";
+        auto where = [&] {
+          std::ostringstream os;
+          os << "PLY element '" << el.name << "' " << i << " of " << el.count << ", property '" << p.name << "'";
+          return os;
+        };
         auto value = [&](int type, double& v) -> Mesh_check {
           if(format != 0) {
             if(!read_binary(type, v))
-              return defect(M::unreadable_file, where.str() + ": the file ends here (truncated?)");
+              return defect(M::unreadable_file, where().str() + ": the file ends here (truncated?)");
             return Mesh_check{};
           }
           if(!next_token(t))
-            return defect(M::unreadable_file, where.str() + ": the file ends here (truncated?)");
+            return defect(M::unreadable_file, where().str() + ": the file ends here (truncated?)");
           if(type >= 7) {
             const Number r = parse_real(t, v);
             if(r == Number::overflow)
-              return defect(M::non_finite_coordinate, where.str() + ": " + quote_token(t) + " overflows to infinity");
+              return defect(M::non_finite_coordinate, where().str() + ": " + quote_token(t) + " overflows to infinity");
             if(r != Number::ok)
-              return defect(M::unreadable_file, where.str() + ": " + quote_token(t) + " " + number_problem(r));
+              return defect(M::unreadable_file, where().str() + ": " + quote_token(t) + " " + number_problem(r));
             return Mesh_check{};
           }
           long long x = 0;
           static const long long lo[] = {0, -128, 0, -32768, 0, INT_MIN, 0};
           static const long long hi[] = {0, 127, 255, 32767, 65535, INT_MAX, 4294967295LL};
           if(parse_integer(t, x) != Integer::ok || x < lo[type] || x > hi[type])
-            return defect(M::unreadable_file, where.str() + ": " + quote_token(t) + " is not an integer of the declared type");
+            return defect(M::unreadable_file, where().str() + ": " + quote_token(t) + " is not an integer of the declared type");
           v = double(x);
           return Mesh_check{};
         };
@@ -870,7 +874,7 @@ inline Mesh_check check_ply(const std::string& d)
         const std::size_t left = d.size() - tb;
         if(v < 0 || v * (format == 0 ? 2 : size_of(p.type)) > double(left) + 1) {
           std::ostringstream os;
-          os << where.str() << ": a list of " << (long long)v << " entries does not fit in the " << left
+          os << where().str() << ": a list of " << (long long)v << " entries does not fit in the " << left
              << " bytes left (truncated or corrupt)";
           return defect(M::unreadable_file, os.str());
         }
