@@ -107,25 +107,34 @@ public:
   typedef State_machine_edge edge_descriptor;
   typedef typename CGAL::GetInitializedHalfedgeIndexMap<FaceGraph>::const_type Halfedge_index_map;
 
-  /// Out-edge iterator: enumerates the automaton transitions of the source state, computing
-  /// the target dual halfedge with `next_dual_halfedge()` on dereference.
+  /// Out-edge iterator: enumerates the automaton transitions of the source state. The edge
+  /// is computed once per position and cached, since filter iterators (filtered_graph)
+  /// dereference every position twice.
   class Out_edge_iterator
     : public boost::iterator_facade<Out_edge_iterator, State_machine_edge,
-                                    std::forward_iterator_tag, State_machine_edge>
+                                    std::forward_iterator_tag, const State_machine_edge&>
   {
   public:
     Out_edge_iterator() = default;
-    Out_edge_iterator(const State_machine_graph* g, vertex_descriptor v, int k) : m_g(g), m_v(v), m_k(k) {}
+    Out_edge_iterator(const State_machine_graph* g, vertex_descriptor v, int k, int n)
+      : m_g(g), m_v(v), m_k(k), m_n(n)
+    {
+      if(m_k < m_n) m_edge = m_g->out_edge(m_v, m_k);
+    }
 
   private:
     friend class boost::iterator_core_access;
-    State_machine_edge dereference() const { return m_g->out_edge(m_v, m_k); }
+    const State_machine_edge& dereference() const { return m_edge; }
     bool equal(const Out_edge_iterator& o) const { return m_v == o.m_v && m_k == o.m_k; }
-    void increment() { ++m_k; }
+    void increment()
+    {
+      if(++m_k < m_n) m_edge = m_g->out_edge(m_v, m_k);
+    }
 
     const State_machine_graph* m_g = nullptr;
     vertex_descriptor m_v = 0;
-    int m_k = 0;
+    int m_k = 0, m_n = 0;
+    State_machine_edge m_edge;
   };
 
   /// Builds the graph of `g`: one table from halfedge indices to halfedges, nothing else.
@@ -185,7 +194,8 @@ public:
 
   std::pair<Out_edge_iterator, Out_edge_iterator> out_edges(vertex_descriptor v) const
   {
-    return std::make_pair(Out_edge_iterator(this, v, 0), Out_edge_iterator(this, v, int(out_degree(v))));
+    const int n = int(out_degree(v));
+    return std::make_pair(Out_edge_iterator(this, v, 0, n), Out_edge_iterator(this, v, n, n));
   }
 
 private:

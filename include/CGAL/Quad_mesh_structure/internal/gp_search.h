@@ -51,6 +51,8 @@ public:
   typedef boost::filtered_graph<Graph, Keep_transition, Keep_vertex> Filtered_graph;
 
   // ---- BFS plumbing
+  // Colour and epoch share one word per vertex (epoch << 3 | colour): one memory access per
+  // lookup, and a new search invalidates all colours by bumping the epoch.
   struct Color_map
   {
     typedef std::size_t key_type;
@@ -60,12 +62,12 @@ public:
     Gp_search* s = nullptr;
     friend value_type get(const Color_map& m, std::size_t v)
     {
-      return m.s->m_color_stamp[v] == m.s->m_color_epoch ? value_type(m.s->m_color[v]) : boost::white_color;
+      const unsigned x = m.s->m_color[v];
+      return (x >> 3) == m.s->m_color_epoch ? value_type(x & 7u) : boost::white_color;
     }
     friend void put(const Color_map& m, std::size_t v, value_type c)
     {
-      m.s->m_color_stamp[v] = m.s->m_color_epoch;
-      m.s->m_color[v] = std::uint8_t(c);
+      m.s->m_color[v] = (m.s->m_color_epoch << 3) | unsigned(c);
     }
   };
   // A FIFO over a reused vector whose empty() turns true once the goal is found: the
@@ -106,7 +108,6 @@ public:
     BOOST_CONCEPT_ASSERT((boost::IncidenceGraphConcept<Filtered_graph>));
     BOOST_CONCEPT_ASSERT((boost::ReadWritePropertyMapConcept<Color_map, std::size_t>));
     const std::size_t nvert = c.smg.number_of_graph_vertices();
-    m_color_stamp.assign(nvert, 0);
     m_color.assign(nvert, 0);
     m_pred.assign(nvert, gp_npos32);
     m_forbid_stamp.assign(nvert, 0);
@@ -212,8 +213,7 @@ public:
   /// boost::breadth_first_visit; `path` receives src .. last vertex before goal.
   bool bgl_shortest_path(std::size_t src, std::size_t goal, std::vector<std::size_t>& path)
   {
-    std::vector<unsigned>* arrays[] = {&m_color_stamp};
-    m_color_epoch = m_color_epoch_counter.next(arrays, 1);
+    new_color_epoch();
     m_queue.clear();
     bool done = false;
     std::size_t last = gp_npos;
@@ -238,11 +238,10 @@ public:
   /// BGL overhead measured in the benchmark).
   bool hand_rolled_shortest_path(std::size_t src, std::size_t goal, std::vector<std::size_t>& path)
   {
-    std::vector<unsigned>* arrays[] = {&m_color_stamp};
-    m_color_epoch = m_color_epoch_counter.next(arrays, 1);
+    new_color_epoch();
     m_queue.clear();
     m_queue.push_back(src);
-    m_color_stamp[src] = m_color_epoch;
+    m_color[src] = (m_color_epoch << 3) | unsigned(boost::gray_color);
     const Graph& G = m_c.smg;
     for(std::size_t head = 0; head < m_queue.size(); ++head) {
       const std::size_t u = m_queue[head];
@@ -251,8 +250,8 @@ public:
         const State_machine_edge e = G.out_edge(u, k);
         if(!keep_vertex(e.target) || !keep_transition(e)) continue;
         if(e.target == goal) { m_last_visited = m_queue.size(); return reconstruct(src, u, path); }
-        if(m_color_stamp[e.target] == m_color_epoch) continue;
-        m_color_stamp[e.target] = m_color_epoch;
+        if((m_color[e.target] >> 3) == m_color_epoch) continue;
+        m_color[e.target] = (m_color_epoch << 3) | unsigned(boost::gray_color);
         m_pred[e.target] = std::uint32_t(u);
         m_queue.push_back(e.target);
       }
@@ -306,6 +305,13 @@ public:
   }
 
 private:
+  void new_color_epoch()
+  {
+    if(++m_color_epoch >= (1u << 29)) { // the epoch must fit beside the colour
+      std::fill(m_color.begin(), m_color.end(), 0u);
+      m_color_epoch = 1;
+    }
+  }
   bool reconstruct(std::size_t src, std::size_t last, std::vector<std::size_t>& path)
   {
     path.clear();
@@ -321,12 +327,11 @@ private:
 public:
   // Read by Color_map's free get/put (friends of Color_map, not of this class).
   unsigned m_color_epoch = 0;
-  std::vector<unsigned> m_color_stamp;
-  std::vector<std::uint8_t> m_color;
+  std::vector<unsigned> m_color;
 
 private:
   const Context& m_c;
-  Epoch m_color_epoch_counter, m_forbid_epoch_counter, m_fv_epoch_counter, m_pe_epoch_counter;
+  Epoch m_forbid_epoch_counter, m_fv_epoch_counter, m_pe_epoch_counter;
   unsigned m_forbid_epoch = 0, m_fv_epoch = 0;
   std::vector<std::uint32_t> m_pred;
   std::vector<unsigned> m_forbid_stamp;
