@@ -36,6 +36,8 @@ endif()
 if(QMS_BUILD_EXAMPLES)
   add_subdirectory(examples/Quad_mesh_structure)
 endif()
+# Doxygen manual (target `doc`, not part of `all`) and the figure helper.
+add_subdirectory(doc/Quad_mesh_structure)
 if(BUILD_TESTING)
   add_subdirectory(test/Quad_mesh_structure)
   add_test(NAME consumer_project

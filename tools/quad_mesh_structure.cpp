@@ -2,6 +2,8 @@
 //
 //   quad_mesh_structure stats MESH [--json FILE|-] [--feature-angle DEG] [--repair]
 //   quad_mesh_structure base-complex MESH OUT [--patches OUT.ply] [--feature-angle DEG] [--repair]
+//   quad_mesh_structure optimize IN OUT [--json FILE|-] [--feature-angle DEG] [--allow-singularity-merges]
+//                                [--smoothing-iterations N] [--seed N] [--max-operations N] [--quiet]
 //   quad_mesh_structure demo [--output-dir DIR]
 #include "json_writer.h"
 
@@ -10,6 +12,9 @@
 
 #include <CGAL/Quad_mesh_structure/base_complex.h>
 #include <CGAL/Quad_mesh_structure/generators.h>
+#include <CGAL/Quad_mesh_structure/optimize_base_complex.h>
+#include <CGAL/Quad_mesh_structure/q_helices.h>
+#include <CGAL/Quad_mesh_structure/quad_mesh_quality.h>
 #include <CGAL/Quad_mesh_structure/quad_mesh_statistics.h>
 #include <CGAL/Quad_mesh_structure/read_quad_mesh.h>
 
@@ -19,7 +24,11 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
 #include <cmath>
+#include <filesystem>
 #include <cstdlib>
+#include <functional>
+#include <iomanip>
+#include <limits>
 #include <fstream>
 #include <iostream>
 #include <stdexcept>
@@ -38,12 +47,16 @@ struct Input_error : std::runtime_error { using std::runtime_error::runtime_erro
 
 const char* usage_text =
   "usage:\n"
-  "  quad_mesh_structure stats MESH [--json FILE|-] [--feature-angle DEG] [--repair]\n"
+  "  quad_mesh_structure stats MESH [--json FILE|-] [--helices FILE] [--feature-angle DEG] [--repair]\n"
   "  quad_mesh_structure base-complex MESH OUT [--patches OUT.ply] [--feature-angle DEG] [--repair]\n"
+  "  quad_mesh_structure optimize IN OUT [--json FILE|-] [--feature-angle DEG] [--allow-singularity-merges]\n"
+  "                     [--smoothing-iterations N] [--seed N] [--max-operations N] [--face-loss-weight W] [--quiet]\n"
   "  quad_mesh_structure demo [--output-dir DIR]\n"
   "MESH: an all-quad OFF, OBJ or PLY file. --repair orients flipped faces and drops isolated\n"
   "vertices instead of rejecting the file. --feature-angle marks edges whose dihedral angle\n"
-  "exceeds DEG degrees as features (extra patch borders, reported beside the plain figures).\n";
+  "exceeds DEG degrees as features (extra patch borders, reported beside the plain figures;\n"
+  "never shifted nor merged by optimize). --helices writes the minimal q-helices as polylines\n"
+  "(CGAL .polylines.txt) and lists them (pitch, turn length, length, winding number) on stdout.\n";
 
 // Command-line arguments: positionals and --options with or without a value.
 struct Args
@@ -87,6 +100,15 @@ double parse_double(const std::string& s, const std::string& what)
   return d;
 }
 
+unsigned long parse_count(const std::string& s, const std::string& what)
+{
+  char* end = nullptr;
+  const unsigned long v = std::strtoul(s.c_str(), &end, 10);
+  if(s.empty() || *end != '\0' || s[0] == '-')
+    throw Usage_error(what + " must be a non-negative integer, got '" + s + "'");
+  return v;
+}
+
 void read_mesh(const std::string& file, Mesh& m, bool repair)
 {
   const QMS::Mesh_check c = QMS::read_quad_mesh(file, m, QMS::parameters::repair_polygon_soup(repair));
@@ -108,7 +130,7 @@ Mesh::Property_map<Mesh::Edge_index, bool> feature_map(Mesh& m, const Args& a)
 
 Json histogram_json(const std::map<unsigned int, std::size_t>& h) { return Json::object_of(h); }
 
-Json stats_json(const QMS::Quad_mesh_statistics& s, bool with_features)
+Json stats_json(const QMS::Quad_mesh_statistics& s, bool with_features, long q_helices = -1)
 {
   Json j = Json::object();
   j.set("vertices", s.vertices).set("edges", s.edges).set("faces", s.faces)
@@ -119,6 +141,8 @@ Json stats_json(const QMS::Quad_mesh_statistics& s, bool with_features)
    .set("base_complex_patches", s.base_complex.number_of_patches)
    .set("separatrix_edges", s.base_complex.number_of_separatrix_edges)
    .set("base_complex_vertices", s.base_complex.number_of_base_complex_vertices);
+  if(q_helices >= 0)
+    j.set("q_helices", q_helices);
   if(with_features)
     j.set("feature_edges", s.base_complex_with_features.number_of_feature_edges)
      .set("base_complex_patches_with_features", s.base_complex_with_features.number_of_patches);
@@ -133,7 +157,7 @@ std::string histogram_text(const std::map<unsigned int, std::size_t>& h)
 }
 
 void print_stats(std::ostream& os, const std::string& name, const QMS::Quad_mesh_statistics& s,
-                 bool with_features)
+                 bool with_features, long q_helices = -1)
 {
   os << name << "\n"
      << "  vertices / edges / faces   " << s.vertices << " / " << s.edges << " / " << s.faces
@@ -146,6 +170,8 @@ void print_stats(std::ostream& os, const std::string& name, const QMS::Quad_mesh
      << "  base-complex patches       " << s.base_complex.number_of_patches << "\n"
      << "  separatrix edges           " << s.base_complex.number_of_separatrix_edges << "\n"
      << "  base-complex vertices      " << s.base_complex.number_of_base_complex_vertices << "\n";
+  if(q_helices >= 0)
+    os << "  minimal q-helices          " << q_helices << "\n";
   if(with_features)
     os << "  feature edges              " << s.base_complex_with_features.number_of_feature_edges << "\n"
        << "  patches with features      " << s.base_complex_with_features.number_of_patches << "\n";
@@ -162,17 +188,39 @@ void write_json(const Json& j, const std::string& target)
 
 int cmd_stats(int argc, char** argv)
 {
-  const Args a = parse(argc, argv, 2, {"--repair"}, {"--json", "--feature-angle"});
+  const Args a = parse(argc, argv, 2, {"--repair"}, {"--json", "--feature-angle", "--helices"});
   if(a.positional.size() != 1) throw Usage_error("stats takes exactly one MESH");
   Mesh m;
   read_mesh(a.positional[0], m, a.has("--repair"));
   auto efm = feature_map(m, a);
   const auto s = QMS::compute_quad_mesh_statistics(m, QMS::parameters::edge_is_feature_map(efm));
+  const auto helices = QMS::detect_q_helices(m);
+  const long nh = long(helices.helices.size());
   const bool with_features = a.has("--feature-angle");
-  if(a.get("--json") != "-")
-    print_stats(std::cout, a.positional[0], s, with_features);
+  const bool json_to_stdout = a.get("--json") == "-";
+  if(!json_to_stdout)
+    print_stats(std::cout, a.positional[0], s, with_features, nh);
+  if(a.has("--helices")) {
+    std::ofstream os(a.get("--helices"));
+    if(!os) throw Input_error("cannot write '" + a.get("--helices") + "'");
+    os.precision(17);
+    QMS::write_q_helices_polylines(os, m, helices.helices);
+    if(!json_to_stdout) {
+      std::cout << "  q-helices (pitch, turn length, length, winding number):\n";
+      for(const auto& h : helices.helices)
+        std::cout << "    " << h.pitch << " " << h.turn_length << " " << h.length << " " << h.winding_number << "\n";
+    }
+  }
   if(a.has("--json")) {
-    Json j = stats_json(s, with_features);
+    Json j = stats_json(s, with_features, nh);
+    j.set("pitch_zero_loops", helices.pitch_zero_loops.size());
+    if(a.has("--helices")) {
+      Json list = Json::array();
+      for(const auto& h : helices.helices)
+        list.push(Json::object().set("pitch", h.pitch).set("turn_length", h.turn_length)
+                    .set("length", h.length).set("winding_number", h.winding_number));
+      j.set("helices", list);
+    }
     write_json(j, a.get("--json"));
   }
   return 0;
@@ -253,11 +301,117 @@ int cmd_base_complex(int argc, char** argv)
   return 0;
 }
 
+// Progress on stderr: one line rewritten in place on a terminal, a line per report otherwise.
+struct Progress_visitor : QMS::Base_complex_optimization_visitor_base
+{
+  bool quiet = false;
+  double last = -1;
+  void on_progress(const QMS::Base_complex_optimization_progress& p)
+  {
+    if(quiet || p.seconds - last < 0.5) return;
+    last = p.seconds;
+    std::cerr << "optimize: " << p.operations << " operators, " << p.faces << " quads, " << p.patches
+              << " patches (best " << p.best_patches << "), " << p.q_helices << " helices, "
+              << p.seconds << " s\n";
+  }
+};
+
+struct Optimize_result
+{
+  QMS::Base_complex_optimization_report report;
+  double hausdorff_relative = 0;
+  QMS::Scaled_jacobian_statistics jacobian;
+};
+
+Optimize_result optimize_mesh(Mesh& m, Mesh::Property_map<Mesh::Edge_index, bool> efm, const Args& a)
+{
+  Progress_visitor visitor;
+  visitor.quiet = a.has("--quiet");
+  const Mesh input = m;
+  const unsigned smoothing = unsigned(a.has("--smoothing-iterations")
+                                       ? parse_count(a.get("--smoothing-iterations"), "--smoothing-iterations") : 2);
+  const unsigned seed = unsigned(a.has("--seed") ? parse_count(a.get("--seed"), "--seed") : 0);
+  const std::size_t max_ops = a.has("--max-operations") ? parse_count(a.get("--max-operations"), "--max-operations")
+                                                       : (std::numeric_limits<std::size_t>::max)();
+  const double w = a.has("--face-loss-weight") ? parse_double(a.get("--face-loss-weight"), "--face-loss-weight") : 2.0;
+  Optimize_result r;
+  r.report = QMS::optimize_base_complex(m,
+    QMS::parameters::edge_is_feature_map(efm,
+    QMS::parameters::allow_singularity_merges(a.has("--allow-singularity-merges"),
+    QMS::parameters::number_of_smoothing_iterations(smoothing,
+    QMS::parameters::maximum_number_of_operations(max_ops,
+    QMS::parameters::face_loss_weight(w,
+    CGAL::parameters::random_seed(seed).visitor(std::ref(visitor))))))));
+  r.hausdorff_relative = QMS::relative_Hausdorff_distance(input, m);
+  r.jacobian = QMS::scaled_jacobian_statistics(m);
+  return r;
+}
+
+Json optimize_json(const Optimize_result& r, bool with_features)
+{
+  const auto& rep = r.report;
+  Json j = Json::object();
+  j.set("input", stats_json(rep.input, with_features, long(rep.input_q_helices)))
+   .set("output", stats_json(rep.output, with_features, long(rep.output_q_helices)))
+   .set("operations", rep.operations)
+   .set("reached_maximum_number_of_operations", rep.reached_maximum_number_of_operations)
+   .set("seconds", rep.seconds)
+   .set("seconds_by_phase", Json::object().set("detection", rep.seconds_detection).set("search", rep.seconds_search)
+                              .set("evaluation", rep.seconds_evaluation).set("smoothing", rep.seconds_smoothing))
+   .set("hausdorff_relative", r.hausdorff_relative)
+   .set("min_scaled_jacobian", r.jacobian.minimum)
+   .set("mean_scaled_jacobian", r.jacobian.mean)
+   .set("inverted_quads", r.jacobian.inverted);
+  Json traj = Json::array();
+  for(const auto& t : rep.trajectory)
+    traj.push(Json::object().set("operations", t.operations).set("faces", t.faces).set("patches", t.patches));
+  j.set("trajectory", traj);
+  return j;
+}
+
+void print_optimize(std::ostream& os, const Optimize_result& r)
+{
+  const auto& rep = r.report;
+  os << "                       input      output\n"
+     << "  quads            " << std::setw(9) << rep.input.faces << "  " << std::setw(9) << rep.output.faces << "\n"
+     << "  patches          " << std::setw(9) << rep.input.base_complex.number_of_patches << "  " << std::setw(9) << rep.output.base_complex.number_of_patches << "\n"
+     << "  q-helices        " << std::setw(9) << rep.input_q_helices << "  " << std::setw(9) << rep.output_q_helices << "\n"
+     << "  singular         " << std::setw(9) << rep.input.singular_vertices << "  " << std::setw(9) << rep.output.singular_vertices << "\n"
+     << "  interior valences  " << histogram_text(rep.input.valences.interior) << "  ->  " << histogram_text(rep.output.valences.interior) << "\n"
+     << "  operations " << rep.operations << ", " << rep.seconds << " s, Hausdorff " << r.hausdorff_relative
+     << " of the diagonal, scaled Jacobian min " << r.jacobian.minimum << " mean " << r.jacobian.mean << "\n";
+}
+
+int cmd_optimize(int argc, char** argv)
+{
+  const Args a = parse(argc, argv, 2, {"--repair", "--allow-singularity-merges", "--quiet"},
+                       {"--json", "--feature-angle", "--smoothing-iterations", "--seed", "--max-operations",
+                        "--face-loss-weight"});
+  if(a.positional.size() != 2) throw Usage_error("optimize takes IN and OUT");
+  Mesh m;
+  read_mesh(a.positional[0], m, a.has("--repair"));
+  auto efm = feature_map(m, a);
+  const Optimize_result r = optimize_mesh(m, efm, a);
+  m.remove_property_map(efm);
+  if(!CGAL::IO::write_polygon_mesh(a.positional[1], m, CGAL::parameters::stream_precision(17)))
+    throw Input_error("cannot write '" + a.positional[1] + "'");
+  if(a.get("--json") != "-") {
+    std::cout << a.positional[0] << " -> " << a.positional[1] << "\n";
+    print_optimize(std::cout, r);
+  }
+  if(a.has("--json"))
+    write_json(optimize_json(r, a.has("--feature-angle")), a.get("--json"));
+  return 0;
+}
+
 int cmd_demo(int argc, char** argv)
 {
   const Args a = parse(argc, argv, 2, {}, {"--output-dir"});
   if(!a.positional.empty()) throw Usage_error("demo takes no positional argument");
   const std::string dir = a.get("--output-dir", ".");
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if(ec) throw Input_error("cannot create '" + dir + "': " + ec.message());
   const std::string prefix = dir + "/demo_cube_shift1";
   // The paper's Figure 1(b): a cube whose side band is glued with a shift of one quad.
   Mesh m;
@@ -269,7 +423,18 @@ int cmd_demo(int argc, char** argv)
     throw Input_error("cannot write '" + prefix + ".off'");
   auto efm = m.add_property_map<Mesh::Edge_index, bool>("e:is_feature", false).first;
   write_base_complex(m, efm, prefix + "_base_complex.off", prefix + "_patches.ply");
-  std::cout << "wrote " << prefix << ".off, " << prefix << "_base_complex.off, " << prefix << "_patches.ply\n";
+  std::cout << "wrote " << prefix << ".off, " << prefix << "_base_complex.off, " << prefix << "_patches.ply\n\n";
+
+  std::cout << "optimizing its base complex (q-helix removal with GP-operators):\n";
+  Args quiet;
+  quiet.options["--quiet"] = "1";
+  const Optimize_result r = optimize_mesh(m, efm, quiet);
+  print_optimize(std::cout, r);
+  const std::string out = dir + "/demo_cube_shift1_optimized";
+  if(!CGAL::IO::write_polygon_mesh(out + ".off", m, CGAL::parameters::stream_precision(17)))
+    throw Input_error("cannot write '" + out + ".off'");
+  write_base_complex(m, efm, out + "_base_complex.off", out + "_patches.ply");
+  std::cout << "wrote " << out << ".off, " << out << "_base_complex.off, " << out << "_patches.ply\n";
   return 0;
 }
 
@@ -283,11 +448,15 @@ int main(int argc, char** argv)
     if(cmd == "stats") return cmd_stats(argc, argv);
     if(cmd == "base-complex") return cmd_base_complex(argc, argv);
     if(cmd == "demo") return cmd_demo(argc, argv);
+    if(cmd == "optimize") return cmd_optimize(argc, argv);
     if(cmd == "-h" || cmd == "--help" || cmd == "help") { std::cout << usage_text; return 0; }
     throw Usage_error("unknown command '" + cmd + "'");
   } catch(const Usage_error& e) {
     std::cerr << "quad_mesh_structure: " << e.what() << "\n" << usage_text;
     return 64;
+  } catch(const QMS::Invalid_quad_mesh& e) {
+    std::cerr << "quad_mesh_structure: " << e.what() << "\n";
+    return 2;
   } catch(const Input_error& e) {
     std::cerr << "quad_mesh_structure: " << e.what() << "\n";
     return 2;
