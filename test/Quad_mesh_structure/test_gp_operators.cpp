@@ -544,28 +544,32 @@ TEST(GPSearch, RandomStartsOnHalftunnel)
 TEST(GPSearch, SequencesOfOperatorsOnFertility)
 {
   // Link-condition failures show up on thin handles after many collapses (notes): apply
-  // operators one after the other and check the mesh after each.
+  // operators one after the other and check the whole mesh after each.
   Mesh m;
   if(!load("fertility_3357q.off", m)) return;
   std::mt19937 rng(3);
-  std::size_t applied = 0, attempts = 0;
-  while(applied < 60 && attempts < 2000) {
+  std::size_t applied = 0, attempts = 0, link = 0, rejected = 0;
+  const std::size_t target = 400;
+  while(applied < target && attempts < 3000) {
     ++attempts;
     const Snapshot before = snapshot(m);
     std::vector<halfedge_descriptor> hs(halfedges(m).begin(), halfedges(m).end());
     QMS::GP_operator_finder<Mesh> finder(m);
     const halfedge_descriptor h = hs[std::uniform_int_distribution<std::size_t>(0, hs.size() - 1)(rng)];
     const auto op = finder.find(h, kOps[std::uniform_int_distribution<int>(0, 2)(rng)]);
+    link += finder.statistics().trial_rejections_by_status[int(QMS::GP_execution_status::link_condition)];
+    rejected += finder.statistics().trial_rejections;
     if(!op) continue;
+    ASSERT_TRUE(is_automaton_cycle(m, op->steps));
     const auto r = finder.execute(*op);
     ASSERT_TRUE(r) << "operator " << applied << ": " << QMS::to_string(r.status);
     ASSERT_EQ(check_result(m, before, op->predicted_removed_faces), "") << "after operator " << applied;
-    m.collect_garbage();
     ++applied;
   }
-  std::printf("[gp] fertility sequence: %zu operators applied in %zu attempts, %zu quads left\n", applied,
-              attempts, std::size_t(m.number_of_faces()));
-  EXPECT_EQ(applied, 60u);
+  std::printf("[gp] fertility sequence: %zu operators applied in %zu attempts, %zu quads left; "
+              "%zu trial rejections, %zu of them link condition\n",
+              applied, attempts, std::size_t(m.number_of_faces()), rejected, link);
+  EXPECT_GE(applied, 200u) << "the sequence should run deep into thin handles";
 }
 
 // ---------------------------------------------------------------------------------------
