@@ -10,3 +10,7 @@ foreach(src ${QMS_BENCH_SOURCES})
     add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_filter=Smoke --benchmark_min_time=0.001)
   endif()
 endforeach()
+
+# Small helper programs (tool_*.cpp), not benchmarks: no smoke test.
+add_executable(tool_make_cubes ${CMAKE_CURRENT_SOURCE_DIR}/tool_make_cubes.cpp)
+target_link_libraries(tool_make_cubes PRIVATE CGAL::Quad_mesh_structure)

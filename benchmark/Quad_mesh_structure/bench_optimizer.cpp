@@ -1,0 +1,113 @@
+// Cost of the full base-complex optimizer (issue 6): a generated shifted cube (Smoke, for CI),
+// fertility_3357q run to the end, and dragon_qex_23157q with its Catmull-Clark subdivisions
+// (1 and 2 levels: ~93k and ~370k quads) capped at a fixed number of operations so that the
+// cost per operation can be compared across sizes.
+//
+// Every iteration optimizes a fresh copy of the input; the copy is made with the timer paused.
+// Counters: quads_in/out, patches_in/out, operations, s_per_op (seconds per applied operation,
+// including detection and trial evaluation), s_detect/s_search/s_eval/s_smooth (per-phase
+// seconds of the last iteration), peak_MiB (process high-water mark).
+#include "bench_support.h"
+
+#include <CGAL/Quad_mesh_structure/generators.h>
+#include <CGAL/Quad_mesh_structure/optimize_base_complex.h>
+#include <CGAL/Quad_mesh_structure/parameters.h>
+
+#include <cstddef>
+#include <cstdlib>
+#include <limits>
+#include <memory>
+#include <string>
+
+namespace QMS = CGAL::Quad_mesh_structure;
+using qms_bench::Mesh;
+
+namespace {
+
+const std::size_t dragon_operation_cap = 20;
+
+void optimize(benchmark::State& state, const Mesh& input, std::size_t max_ops)
+{
+  QMS::Base_complex_optimization_report report;
+  double total_seconds = 0;
+  std::size_t total_ops = 0;
+  for(auto _ : state) {
+    state.PauseTiming();
+    std::unique_ptr<Mesh> m(new Mesh(input));
+    state.ResumeTiming();
+    report = QMS::optimize_base_complex(*m,
+      QMS::parameters::maximum_number_of_operations(max_ops, CGAL::parameters::random_seed(0)));
+    benchmark::DoNotOptimize(report.operations);
+    total_seconds += report.seconds;
+    total_ops += report.operations;
+    state.PauseTiming();
+    m.reset(); // destruction outside the timed region too
+    state.ResumeTiming();
+  }
+  state.counters["quads_in"] = double(report.input.faces);
+  state.counters["quads_out"] = double(report.output.faces);
+  state.counters["patches_in"] = double(report.input.base_complex.number_of_patches);
+  state.counters["patches_out"] = double(report.output.base_complex.number_of_patches);
+  state.counters["helices_in"] = double(report.input_q_helices);
+  state.counters["helices_out"] = double(report.output_q_helices);
+  state.counters["operations"] = double(report.operations);
+  state.counters["candidates"] = double(report.candidates_evaluated);
+  state.counters["s_per_op"] = total_ops > 0 ? total_seconds / double(total_ops) : 0.;
+  state.counters["s_detect"] = report.seconds_detection;
+  state.counters["s_search"] = report.seconds_search;
+  state.counters["s_eval"] = report.seconds_evaluation;
+  state.counters["s_smooth"] = report.seconds_smoothing;
+  state.counters["peak_MiB"] = qms_bench::peak_memory_mib();
+}
+
+void BM_Optimizer_Smoke_ShiftedCube(benchmark::State& state)
+{
+  static Mesh cube;
+  if(num_faces(cube) == 0)
+    QMS::make_quad_cube(8, cube, 1);
+  optimize(state, cube, (std::numeric_limits<std::size_t>::max)());
+}
+BENCHMARK(BM_Optimizer_Smoke_ShiftedCube)->Unit(benchmark::kMillisecond);
+
+void BM_Optimizer_Fertility(benchmark::State& state)
+{
+  optimize(state, qms_bench::shared_mesh("fertility_3357q.off"), (std::numeric_limits<std::size_t>::max)());
+}
+BENCHMARK(BM_Optimizer_Fertility)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// range(0) = Catmull-Clark levels (0: 23157, 1: 92628, 2: 370512 quads)
+void BM_Optimizer_Dragon_Capped(benchmark::State& state)
+{
+  optimize(state, qms_bench::subdivided_dragon(int(state.range(0))), dragon_operation_cap);
+}
+BENCHMARK(BM_Optimizer_Dragon_Capped)->Arg(0)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+// Uncapped: the issue's "dragon_qex_23157q in <= 10 s" target.
+void BM_Optimizer_Dragon_Full(benchmark::State& state)
+{
+  optimize(state, qms_bench::subdivided_dragon(int(state.range(0))), (std::numeric_limits<std::size_t>::max)());
+}
+BENCHMARK(BM_Optimizer_Dragon_Full)->Arg(0)->Iterations(1)->Unit(benchmark::kMillisecond);
+
+} // namespace
+
+// QMS_BENCH_HUGE=1 also registers the 1.48M-quad dragon (3 Catmull-Clark levels): capped and
+// full runs, for the issue's "<= 5 min and <= 4 GB" target. Off by default (minutes, GBs).
+int main(int argc, char** argv)
+{
+  const char* huge = std::getenv("QMS_BENCH_HUGE");
+  if(huge && std::string(huge) == "1") {
+    benchmark::RegisterBenchmark("BM_Optimizer_Dragon_Capped/3", [](benchmark::State& st) {
+      optimize(st, qms_bench::subdivided_dragon(3), dragon_operation_cap);
+    })->Iterations(1)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark("BM_Optimizer_Dragon_Full/3", [](benchmark::State& st) {
+      optimize(st, qms_bench::subdivided_dragon(3), (std::numeric_limits<std::size_t>::max)());
+    })->Iterations(1)->Unit(benchmark::kMillisecond);
+  }
+  benchmark::Initialize(&argc, argv);
+  if(benchmark::ReportUnrecognizedArguments(argc, argv))
+    return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,297 @@
+#!/usr/bin/env python3
+"""Reproduce the layout of Table 1 of Bommes, Lempfer, Kobbelt 2011 on every shared mesh.
+
+Runs the CLI's `stats --json -` and `optimize --json FILE` on every mesh of the shared mesh
+folder and on generated cubes (side band glued with a shift of 1..4 quads), and writes a
+Markdown report (default doc/results.md): #Hel, #F, #F in BC for input and output, the paper's
+figures where the model is the same, time, relative Hausdorff distance, scaled Jacobian,
+whether the singular valences were kept, and for FERTILITY the trajectory point closest to
+the paper's output. Python 3 standard library only.
+
+Usage:
+  scripts/make_results_table.py [--cli PATH] [--out PATH] [--max-seconds S]
+                                [--meshes NAME ...] [--meshes-dir DIR] [--cube-tool PATH]
+"""
+
+import argparse
+import datetime
+import json
+import os
+import platform
+import shlex
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+# The paper's Table 1, only for models that are the same as a shared mesh.
+# (#Hel, #F, #F in BC) input and output; None = not the same mesh / not known.
+PAPER = {
+    "fertility_3357q.off": {"model": "FERTILITY", "input": (46, 3357, 2271), "output": (1, 2387, 526),
+                            "note": "same mesh as the paper's input (3357 quads, base complex 2271)"},
+    "drillhole_1948q.off": {"model": "DRILLHOLE", "input": (24, 3077, 1368), "output": (7, 1948, 216),
+                            "note": "our input has the paper's OUTPUT figures (1948 quads, 216 patches): "
+                                    "an already optimized mesh; the paper's input is not available"},
+}
+# Rows of the paper's Table 1 whose meshes we do not have (shown for reference only).
+PAPER_OTHER = [
+    ("FANDISK", (19, 764, 408), (5, 506, 144), "our fandisk_qex_897q is a different quadrangulation"),
+    ("ROCKERARM", (17, 3180, 1226), (3, 1678, 178), ""),
+    ("BOTIJO", (42, 8395, 4957), (7, 5472, 1034), "our botijo_miq_qex_1056q is a different, coarser mesh"),
+    ("LEVER", (49, 7886, 5578), (10, 5850, 907), ""),
+    ("JET", (52, 36472, 23303), (23, 31296, 1492), ""),
+]
+FERTILITY_PAPER_FACES = 2387
+MESH_EXTENSIONS = (".off", ".obj", ".ply", ".stl")
+
+
+def run(cmd, timeout, cwd=None):
+    """Runs cmd; returns (returncode or 'timeout', stdout, stderr, wall seconds)."""
+    start = time.monotonic()
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, cwd=cwd,
+                         start_new_session=True, universal_newlines=True)
+    try:
+        out, err = p.communicate(timeout=timeout)
+        return p.returncode, out, err, time.monotonic() - start
+    except subprocess.TimeoutExpired:
+        try:
+            os.killpg(p.pid, signal.SIGKILL)  # only the process group we started
+        except ProcessLookupError:
+            pass
+        out, err = p.communicate()
+        return "timeout", out, err, time.monotonic() - start
+
+
+def machine():
+    model = platform.processor() or "unknown"
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    model = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    ram = "unknown"
+    try:
+        with open("/proc/meminfo") as f:
+            for line in f:
+                if line.startswith("MemTotal:"):
+                    ram = "%.1f GiB" % (int(line.split()[1]) / 1024.0 / 1024.0)
+                    break
+    except OSError:
+        pass
+    nproc = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+    return nproc, model, ram
+
+
+def git(*args):
+    try:
+        return subprocess.run(["git", "-C", REPO] + list(args), stdout=subprocess.PIPE,
+                              stderr=subprocess.DEVNULL, universal_newlines=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return ""
+
+
+def singular_part(hist, regular):
+    return {int(k): v for k, v in hist.items() if int(k) != regular}
+
+
+def hist_text(hist):
+    return " ".join("v%d:%d" % (k, hist[k]) for k in sorted(hist)) or "-"
+
+
+def fmt(x, digits=3):
+    if x is None:
+        return "–"
+    if isinstance(x, float):
+        return ("%." + str(digits) + "g") % x
+    return str(x)
+
+
+def triple(t):
+    return " / ".join(fmt(v) for v in t) if t else "–"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--cli", default=os.path.join(REPO, "build", "bin", "quad_mesh_structure"))
+    ap.add_argument("--cube-tool", default=None,
+                    help="tool_make_cubes executable (default: next to --cli); without it only the "
+                         "shift-1 cube of the CLI's demo is used")
+    ap.add_argument("--out", default=os.path.join(REPO, "doc", "results.md"))
+    ap.add_argument("--meshes-dir", default=os.path.normpath(os.path.join(REPO, "..", "shared", "meshes")))
+    ap.add_argument("--max-seconds", type=float, default=600.0, help="timeout per mesh and command")
+    ap.add_argument("--meshes", nargs="*", default=None,
+                    help="subset: file names or prefixes (e.g. fertility cube_shift2)")
+    ap.add_argument("--extra-optimize-args", default="", help="passed to every optimize call")
+    args = ap.parse_args()
+
+    cli = os.path.abspath(args.cli)
+    if not os.access(cli, os.X_OK):
+        sys.exit("not an executable: %s (build the quad_mesh_structure target or pass --cli)" % cli)
+    cube_tool = args.cube_tool or os.path.join(os.path.dirname(cli), "tool_make_cubes")
+
+    work = tempfile.mkdtemp(prefix="qms_results_")
+    meshes = []  # (name, path)
+    for f in sorted(os.listdir(args.meshes_dir)):
+        if f.endswith(MESH_EXTENSIONS):
+            meshes.append((f, os.path.join(args.meshes_dir, f)))
+    cube_source = None
+    if os.access(cube_tool, os.X_OK):
+        rc, out, err, _ = run([cube_tool, work], 60)
+        if rc == 0:
+            cube_source = "tool_make_cubes (make_quad_cube(8, m, shift))"
+            for s in range(1, 5):
+                meshes.append(("cube_shift%d.off" % s, os.path.join(work, "cube_shift%d.off" % s)))
+    if cube_source is None:
+        rc, out, err, _ = run([cli, "demo", "--output-dir", work], args.max_seconds)
+        if rc == 0:
+            cube_source = "the CLI's demo (shift 1 only; build tool_make_cubes for shifts 2-4)"
+            meshes.append(("cube_shift1.off", os.path.join(work, "demo_cube_shift1.off")))
+    if args.meshes:
+        meshes = [(n, p) for (n, p) in meshes if any(n.startswith(s) for s in args.meshes)]
+
+    extra = shlex.split(args.extra_optimize_args)
+    rows = []
+    for name, path in meshes:
+        print("%-32s" % name, end=" ", flush=True)
+        row = {"name": name, "stats": None, "opt": None, "status": "ok", "wall": None}
+        rc, out, err, wall = run([cli, "stats", path, "--json", "-", "--helices", os.path.join(work, name + ".helices")],
+                                 args.max_seconds)
+        if rc == 0:
+            row["stats"] = json.loads(out)
+        else:
+            row["status"] = "stats timeout" if rc == "timeout" else "stats failed (%s): %s" % (rc, err.strip()[-200:])
+        out_mesh = os.path.join(work, "opt_" + os.path.splitext(name)[0] + ".off")
+        out_json = os.path.join(work, name + ".json")
+        rc, out, err, wall = run([cli, "optimize", path, out_mesh, "--json", out_json, "--quiet"] + extra,
+                                 args.max_seconds)
+        row["wall"] = wall
+        if rc == 0:
+            with open(out_json) as f:
+                row["opt"] = json.load(f)
+        elif rc == "timeout":
+            row["status"] = "timeout (> %g s)" % args.max_seconds
+        else:
+            row["status"] = "optimize failed (%s): %s" % (rc, err.strip()[-200:])
+        print("%s, %.1f s wall" % (row["status"], wall), flush=True)
+        rows.append(row)
+
+    nproc, cpu, ram = machine()
+    commit = git("rev-parse", "HEAD")
+    subject = git("log", "-1", "--format=%s")
+    dirty = git("status", "--porcelain", "--untracked-files=no", "--", "include", "tools")
+    cmd = "python3 scripts/make_results_table.py " + " ".join(shlex.quote(a) for a in sys.argv[1:])
+    now = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+
+    L = []
+    L.append("# Results: the paper's Table 1 on the shared meshes")
+    L.append("")
+    L.append("Generated by `scripts/make_results_table.py`; do not edit by hand. Regenerate with")
+    L.append("")
+    L.append("    " + cmd.strip())
+    L.append("")
+    L.append("- measured on commit `%s` (%s)%s" % (commit, subject,
+             "" if not dirty else ", **with uncommitted changes to**: " +
+             ", ".join("`%s`" % l[3:] for l in dirty.splitlines())))
+    L.append("- CLI: `%s`; date: %s" % (os.path.relpath(cli, REPO), now))
+    L.append("- machine: %s cores (nproc), %s, %s RAM" % (nproc, cpu, ram))
+    L.append("- meshes: `%s` (see its README for provenance); cubes generated by %s" %
+             (os.path.relpath(args.meshes_dir, REPO), cube_source or "nothing (generation failed)"))
+    L.append("- optimizer: CLI defaults (seed 0, no feature edges, no singularity merges)%s; timeout %g s per mesh" %
+             ((", extra arguments `%s`" % args.extra_optimize_args) if extra else "", args.max_seconds))
+    L.append("")
+    L.append("## Table 1 layout")
+    L.append("")
+    L.append("#Hel = minimal q-helices, #F = quads, #F in BC = base-complex patches. "
+             "Paper figures only where the model is the same mesh.")
+    L.append("")
+    L.append("| mesh | in #Hel | in #F | in #F in BC | out #Hel | out #F | out #F in BC | paper in (#Hel / #F / #BC) | paper out (#Hel / #F / #BC) |")
+    L.append("|---|--:|--:|--:|--:|--:|--:|---|---|")
+    for r in rows:
+        s, o = r["stats"], r["opt"]
+        inp = o["input"] if o else s
+        outp = o["output"] if o else None
+        hel_in = inp.get("q_helices") if inp else None
+        p = PAPER.get(r["name"])
+        L.append("| %s | %s | %s | %s | %s | %s | %s | %s | %s |" % (
+            r["name"] + ("" if r["status"] == "ok" else " (%s)" % r["status"].split(":")[0]),
+            fmt(hel_in), fmt(inp["faces"]) if inp else "–", fmt(inp["base_complex_patches"]) if inp else "–",
+            fmt(outp.get("q_helices")) if outp else "–", fmt(outp["faces"]) if outp else "–",
+            fmt(outp["base_complex_patches"]) if outp else "–",
+            ("%s %s" % (p["model"], triple(p["input"]))) if p else "",
+            ("%s %s" % (p["model"], triple(p["output"]))) if p else ""))
+    L.append("")
+    for n, p in PAPER.items():
+        L.append("- %s (`%s`): %s." % (p["model"], n, p["note"]))
+    L.append("- Paper rows without a shared mesh: " + "; ".join(
+        "%s %s → %s%s" % (m, triple(i), triple(o), (" (" + note + ")") if note else "")
+        for m, i, o, note in PAPER_OTHER) + ".")
+    L.append("")
+    L.append("## Time and quality")
+    L.append("")
+    L.append("time = optimizer seconds reported by the CLI (`seconds`); wall = whole CLI run (reading, "
+             "statistics, Hausdorff, writing). Hausdorff is relative to the input's bounding-box diagonal. "
+             "Singular valences kept = the interior valence histogram without valence 4 and the boundary "
+             "histogram without valence 3 are identical in input and output.")
+    L.append("")
+    L.append("| mesh | operations | time (s) | wall (s) | detect / search / eval / smooth (s) | Hausdorff | min SJ | mean SJ | inverted | singular valences kept | interior valences in → out |")
+    L.append("|---|--:|--:|--:|---|--:|--:|--:|--:|---|---|")
+    for r in rows:
+        o = r["opt"]
+        if not o:
+            L.append("| %s | %s | | %s | | | | | | | |" % (r["name"], r["status"], fmt(r["wall"])))
+            continue
+        hi, ho = o["input"]["valence_histogram"], o["output"]["valence_histogram"]
+        bi = o["input"].get("boundary_valence_histogram", {})
+        bo = o["output"].get("boundary_valence_histogram", {})
+        kept = singular_part(hi, 4) == singular_part(ho, 4) and singular_part(bi, 3) == singular_part(bo, 3)
+        ph = o.get("seconds_by_phase", {})
+        L.append("| %s | %s%s | %s | %s | %s | %s | %s | %s | %s | %s | %s → %s |" % (
+            r["name"], o["operations"], " (cap)" if o.get("reached_maximum_number_of_operations") else "",
+            fmt(o["seconds"]), fmt(r["wall"]),
+            " / ".join(fmt(ph.get(k)) for k in ("detection", "search", "evaluation", "smoothing")),
+            fmt(o["hausdorff_relative"]), fmt(o["min_scaled_jacobian"]), fmt(o["mean_scaled_jacobian"]),
+            fmt(o.get("inverted_quads")), "yes" if kept else "**no**",
+            hist_text(singular_part(hi, 4)), hist_text(singular_part(ho, 4))))
+    L.append("")
+
+    fert = next((r for r in rows if r["name"] == "fertility_3357q.off" and r["opt"]), None)
+    L.append("## FERTILITY: the trajectory point of the paper's output")
+    L.append("")
+    if fert:
+        traj = fert["opt"].get("trajectory", [])
+        cands = [t for t in traj if t["faces"] >= FERTILITY_PAPER_FACES]
+        if cands:
+            best = min(cands, key=lambda t: (t["patches"], -t["faces"]))
+            L.append("Among the %d trajectory points (one per applied operator, starting with the input), "
+                     "those with at least %d quads (the paper's output size) reach at best **%d patches** "
+                     "with %d quads after %d operations (paper: 2387 quads, 526 patches). The final output "
+                     "has %d quads and %d patches." % (
+                         len(traj), FERTILITY_PAPER_FACES, best["patches"], best["faces"], best["operations"],
+                         fert["opt"]["output"]["faces"], fert["opt"]["output"]["base_complex_patches"]))
+        else:
+            L.append("No trajectory point has at least %d quads." % FERTILITY_PAPER_FACES)
+        L.append("")
+        step = max(1, len(traj) // 12)
+        shown = traj[::step] + ([traj[-1]] if traj and traj[-1] is not traj[::step][-1] else [])
+        L.append("| operations | quads | patches |")
+        L.append("|--:|--:|--:|")
+        for t in shown:
+            L.append("| %d | %d | %d |" % (t["operations"], t["faces"], t["patches"]))
+    else:
+        L.append("FERTILITY was not optimized in this run.")
+    L.append("")
+
+    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
+    with open(args.out, "w") as f:
+        f.write("\n".join(L))
+    print("wrote", args.out)
+
+
+if __name__ == "__main__":
+    main()
