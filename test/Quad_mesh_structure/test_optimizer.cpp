@@ -1,0 +1,688 @@
+// The base-complex optimizer (issues 5, 7, 8): invariants of optimize_base_complex() on every
+// shared mesh and after every applied operator, determinism, the visitor's view, interrupted
+// runs, the strong guarantee, the shifted cubes, and feature edges.
+#include "qms_test_support.h"
+
+#include <CGAL/Quad_mesh_structure/Base_complex_optimization_visitor_base.h>
+#include <CGAL/Quad_mesh_structure/base_complex.h>
+#include <CGAL/Quad_mesh_structure/generators.h>
+#include <CGAL/Quad_mesh_structure/optimize_base_complex.h>
+#include <CGAL/Quad_mesh_structure/parameters.h>
+#include <CGAL/Quad_mesh_structure/q_helices.h>
+#include <CGAL/Quad_mesh_structure/quad_mesh_statistics.h>
+#include <CGAL/Quad_mesh_structure/singular_vertices.h>
+
+#include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/IO/OFF.h>
+#include <CGAL/boost/graph/generators.h>
+#include <CGAL/boost/graph/helpers.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstddef>
+#include <functional>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace QMS = CGAL::Quad_mesh_structure;
+using qms_test::K;
+using qms_test::Mesh;
+typedef Mesh::Edge_index Edge_index;
+typedef Mesh::Vertex_index Vertex_index;
+typedef QMS::Base_complex_optimization_candidate Candidate;
+typedef QMS::Base_complex_optimization_progress Progress;
+typedef QMS::Base_complex_optimization_report Report;
+
+namespace {
+
+// The large meshes get a budget of operations so the whole binary stays within CI time
+// (measured in Release on one core: see the printed seconds). Everything else runs fully.
+// One round on dragon (23k quads) costs ~20 s, on gargoyle and bunny with the look-ahead
+// tens of seconds: they get one operation; fertility runs fully in FertilityFullRun.
+std::size_t operation_budget(const std::string& file)
+{
+  for(const char* big : {"dragon", "gargoyle", "bunny", "joint"})
+    if(file.find(big) != std::string::npos) return 1;
+  return (std::numeric_limits<std::size_t>::max)();
+}
+
+std::string off_string(const Mesh& m)
+{
+  std::ostringstream os;
+  CGAL::IO::write_OFF(os, m, CGAL::parameters::stream_precision(17));
+  return os.str();
+}
+
+std::size_t count_patches(const Mesh& m)
+{
+  return QMS::compute_quad_mesh_statistics(m).base_complex.number_of_patches;
+}
+
+std::size_t count_valence(const Mesh& m, unsigned int valence)
+{
+  std::size_t n = 0;
+  for(auto v : m.vertices()) n += degree(v, m) == valence ? 1 : 0;
+  return n;
+}
+
+// What every state of the optimizer must share with its input.
+struct Invariants
+{
+  long euler = 0;
+  std::map<std::pair<bool, unsigned int>, std::size_t> singular;
+  std::size_t faces = 0, patches = 0;
+
+  explicit Invariants(const Mesh& m)
+    : euler(long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces())),
+      singular(QMS::singular_valences(m)), faces(m.number_of_faces()), patches(count_patches(m))
+  {}
+
+  // Empty if `m` is a valid all-quad mesh with the same Euler characteristic and singular
+  // valences and no more faces; otherwise what is wrong.
+  std::string violations(const Mesh& m) const
+  {
+    std::ostringstream os;
+    if(!CGAL::is_valid_polygon_mesh(m)) os << "invalid polygon mesh; ";
+    for(auto f : m.faces())
+      if(degree(f, m) != 4) { os << "face " << f << " has degree " << degree(f, m) << "; "; break; }
+    const long chi = long(m.number_of_vertices()) - long(m.number_of_edges()) + long(m.number_of_faces());
+    if(chi != euler) os << "Euler characteristic " << chi << " != " << euler << "; ";
+    if(QMS::singular_valences(m) != singular) os << "singular valences changed; ";
+    if(m.number_of_faces() > faces) os << "faces grew: " << m.number_of_faces() << " > " << faces << "; ";
+    return os.str();
+  }
+};
+
+struct Visitor_abort : std::runtime_error
+{
+  Visitor_abort() : std::runtime_error("visitor abort") {}
+};
+
+// Records everything, optionally checks the current mesh after every applied operator and
+// every round, optionally throws at the k-th applied operator or k-th progress call.
+struct Recording_visitor : QMS::Base_complex_optimization_visitor_base
+{
+  const Mesh* mesh = nullptr;            // the mesh being optimized (for the checks)
+  const Invariants* invariants = nullptr; // set to check after every operator
+  std::size_t throw_at_applied = 0, throw_at_progress = 0; // 0: never
+
+  std::size_t detections = 0, selected = 0, rejected = 0;
+  std::vector<Candidate> applied;
+  std::vector<Progress> progress;
+  std::vector<std::string> errors;
+
+  template <class Detection>
+  void on_helices_detected(const Detection&) { ++detections; }
+  template <class Helix>
+  void on_helix_selected(const Helix&) { ++selected; }
+  template <class Op>
+  void on_operator_rejected(const Op&, const Candidate&) { ++rejected; }
+
+  template <class Op>
+  void on_operator_applied(const Op& op, const Candidate& c)
+  {
+    applied.push_back(c);
+    if(throw_at_applied != 0 && applied.size() == throw_at_applied) throw Visitor_abort();
+    if(invariants == nullptr || mesh == nullptr) return;
+    const Mesh& m = *mesh;
+    std::ostringstream os;
+    os << invariants->violations(m);
+    if(op.steps.empty()) os << "empty operator; ";
+    if(m.has_garbage()) os << "mesh has garbage when the visitor is called; ";
+    if(m.number_of_faces() != c.faces_before - c.removed_faces)
+      os << "faces " << m.number_of_faces() << " != " << c.faces_before << " - " << c.removed_faces << "; ";
+    const std::size_t previous_faces = applied.size() == 1 ? invariants->faces : applied[applied.size() - 2].faces_before - applied[applied.size() - 2].removed_faces;
+    if(c.faces_before != previous_faces) os << "faces_before " << c.faces_before << " != " << previous_faces << "; ";
+    const std::size_t patches = count_patches(m);
+    if(patches != c.patches_after) os << "patches " << patches << " != candidate's " << c.patches_after << "; ";
+    // Only lossless detours may leave the base complex as it was or worse.
+    if(c.removed_faces > 0 && c.patches_after >= c.patches_before)
+      os << "lossy operator without gain: " << c.patches_before << " -> " << c.patches_after << "; ";
+    if(!os.str().empty()) errors.push_back("operator " + std::to_string(applied.size()) + ": " + os.str());
+  }
+
+  void on_progress(const Progress& p)
+  {
+    progress.push_back(p);
+    if(throw_at_progress != 0 && progress.size() == throw_at_progress) throw Visitor_abort();
+    if(invariants == nullptr || mesh == nullptr) return;
+    const Mesh& m = *mesh;
+    std::ostringstream os;
+    os << invariants->violations(m);
+    if(p.operations != applied.size()) os << "progress.operations " << p.operations << " != applied " << applied.size() << "; ";
+    if(p.faces != m.number_of_faces()) os << "progress.faces " << p.faces << " != " << m.number_of_faces() << "; ";
+    const std::size_t patches = count_patches(m);
+    if(p.patches != patches) os << "progress.patches " << p.patches << " != " << patches << "; ";
+    std::size_t best = invariants->patches;
+    for(const auto& c : applied) best = (std::min)(best, c.patches_after);
+    if(p.best_patches != best) os << "progress.best_patches " << p.best_patches << " != " << best << "; ";
+    if(!os.str().empty()) errors.push_back("progress " + std::to_string(progress.size()) + ": " + os.str());
+  }
+};
+
+// Everything a finished run promises: the invariants, the report's figures against fresh
+// ones, the trajectory, and the visitor's record (see optimize_base_complex.h: the returned
+// mesh is the best state seen; `operations` counts the operators in its history).
+void check_finished_run(const Mesh& m, const Invariants& before, const QMS::Quad_mesh_statistics& input,
+                        const Report& r, const Recording_visitor& v, const std::string& name)
+{
+  SCOPED_TRACE(name);
+  EXPECT_EQ(before.violations(m), "");
+  EXPECT_FALSE(m.has_garbage());
+  EXPECT_LE(count_patches(m), before.patches);
+
+  const QMS::Quad_mesh_statistics out = QMS::compute_quad_mesh_statistics(m);
+  EXPECT_EQ(r.input.faces, input.faces);
+  EXPECT_EQ(r.input.vertices, input.vertices);
+  EXPECT_EQ(r.input.base_complex.number_of_patches, input.base_complex.number_of_patches);
+  EXPECT_EQ(r.output.vertices, out.vertices);
+  EXPECT_EQ(r.output.edges, out.edges);
+  EXPECT_EQ(r.output.faces, out.faces);
+  EXPECT_EQ(r.output.boundary_edges, out.boundary_edges);
+  EXPECT_EQ(r.output.euler_characteristic, out.euler_characteristic);
+  EXPECT_TRUE(r.output.all_quads);
+  EXPECT_EQ(r.output.singular_vertices, out.singular_vertices);
+  EXPECT_EQ(r.output.valences.interior, out.valences.interior);
+  EXPECT_EQ(r.output.valences.boundary, out.valences.boundary);
+  EXPECT_EQ(r.output.base_complex.number_of_patches, out.base_complex.number_of_patches);
+  EXPECT_EQ(r.output.base_complex.number_of_separatrix_edges, out.base_complex.number_of_separatrix_edges);
+  EXPECT_EQ(r.output.base_complex.number_of_base_complex_vertices, out.base_complex.number_of_base_complex_vertices);
+  EXPECT_EQ(r.output_q_helices, QMS::detect_q_helices(m).helices.size());
+  EXPECT_EQ(r.input.euler_characteristic, r.output.euler_characteristic);
+  EXPECT_EQ(r.input.singular_vertices, r.output.singular_vertices);
+
+  // Trajectory: one point per operator of the returned history, starting with the input.
+  ASSERT_EQ(r.trajectory.size(), r.operations + 1);
+  EXPECT_EQ(r.trajectory.front().faces, input.faces);
+  EXPECT_EQ(r.trajectory.front().patches, input.base_complex.number_of_patches);
+  EXPECT_EQ(r.trajectory.back().faces, out.faces);
+  EXPECT_EQ(r.trajectory.back().patches, out.base_complex.number_of_patches);
+  for(std::size_t i = 0; i < r.trajectory.size(); ++i) {
+    EXPECT_EQ(r.trajectory[i].operations, i);
+    if(i > 0) EXPECT_LE(r.trajectory[i].faces, r.trajectory[i - 1].faces) << "at point " << i;
+  }
+
+  // The visitor saw every applied operator; the returned history is a prefix of them.
+  ASSERT_GE(v.applied.size(), r.operations);
+  EXPECT_EQ(v.progress.size(), v.applied.size());
+  EXPECT_EQ(v.detections, r.rounds);
+  EXPECT_LE(v.applied.size() + v.rejected, r.candidates_evaluated);
+  std::size_t removed = 0;
+  for(std::size_t i = 0; i < r.operations; ++i) {
+    removed += v.applied[i].removed_faces;
+    EXPECT_EQ(v.applied[i].faces_before - v.applied[i].removed_faces, r.trajectory[i + 1].faces) << "operator " << i + 1;
+    EXPECT_EQ(v.applied[i].patches_after, r.trajectory[i + 1].patches) << "operator " << i + 1;
+  }
+  EXPECT_EQ(input.faces - removed, out.faces) << "removed faces of the returned history";
+  // The returned state is the first one with the fewest patches.
+  std::size_t best = input.base_complex.number_of_patches, best_at = 0;
+  for(std::size_t i = 0; i < v.applied.size(); ++i)
+    if(v.applied[i].patches_after < best) { best = v.applied[i].patches_after; best_at = i + 1; }
+  EXPECT_EQ(out.base_complex.number_of_patches, best);
+  EXPECT_EQ(r.operations, best_at);
+  if(r.operations == 0) EXPECT_EQ(out.faces, input.faces);
+}
+
+void print_run(const std::string& name, const QMS::Quad_mesh_statistics& in, const Report& r,
+               const Recording_visitor& v)
+{
+  std::cout << "  " << std::left << std::setw(30) << name << std::right
+            << " faces " << std::setw(5) << in.faces << " -> " << std::setw(5) << r.output.faces
+            << "  patches " << std::setw(5) << in.base_complex.number_of_patches << " -> " << std::setw(5)
+            << r.output.base_complex.number_of_patches << "  helices " << std::setw(3) << r.input_q_helices
+            << " -> " << std::setw(3) << r.output_q_helices << "  operations " << r.operations << " (applied "
+            << v.applied.size() << ", rounds " << r.rounds << ", candidates " << r.candidates_evaluated << ")"
+            << (r.reached_maximum_number_of_operations ? " [budget reached]" : "") << "  " << std::fixed
+            << std::setprecision(2) << r.seconds << " s" << std::defaultfloat << std::endl;
+}
+
+// Reads `file` and runs the optimizer with `np` (the visitor is added), checking everything.
+template <class NP>
+Report run_and_check(Mesh& m, const std::string& name, Recording_visitor& v, const NP& np)
+{
+  const Invariants before(m);
+  const QMS::Quad_mesh_statistics input = QMS::compute_quad_mesh_statistics(m);
+  v.mesh = &m;
+  const Report r = QMS::optimize_base_complex(m, np.visitor(std::ref(v)));
+  check_finished_run(m, before, input, r, v, name);
+  for(const auto& e : v.errors) ADD_FAILURE() << name << ": " << e;
+  print_run(name, input, r, v);
+  return r;
+}
+
+std::vector<std::string> shared_files()
+{
+  std::vector<std::string> files;
+  for(const auto& r : qms_test::reference_figures()) files.push_back(r.file);
+  return files;
+}
+
+std::vector<std::string> property_names(const Mesh& m)
+{
+  std::vector<std::string> n;
+  for(const auto& s : m.properties<Vertex_index>()) n.push_back("v " + s);
+  for(const auto& s : m.properties<Mesh::Halfedge_index>()) n.push_back("h " + s);
+  for(const auto& s : m.properties<Edge_index>()) n.push_back("e " + s);
+  for(const auto& s : m.properties<Mesh::Face_index>()) n.push_back("f " + s);
+  return n;
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------------------
+// Every shared mesh
+// ---------------------------------------------------------------------------------------
+
+TEST(OptimizerSharedMeshes, ReferenceTableIsThere)
+{
+  EXPECT_EQ(shared_files().size(), 12u) << "README.md of " << QMS_SHARED_MESHES_DIR;
+}
+
+class OptimizerOnSharedMesh : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(OptimizerOnSharedMesh, KeepsInvariantsAndReportsFreshFigures)
+{
+  const std::string file = GetParam();
+  Mesh m;
+  ASSERT_TRUE(qms_test::read_shared_mesh(file, m));
+  const std::size_t budget = operation_budget(file);
+  Recording_visitor v;
+  const Report r = run_and_check(m, file, v,
+                                 QMS::parameters::maximum_number_of_operations(budget, CGAL::parameters::random_seed(0)));
+  if(budget == (std::numeric_limits<std::size_t>::max)()) EXPECT_FALSE(r.reached_maximum_number_of_operations);
+  if(file == "drillhole_1948q.off")
+    EXPECT_LE(r.output.base_complex.number_of_patches, 216u) << "drillhole is the paper's already-optimized output";
+  if(file == "torus_regular_288q.off") {
+    EXPECT_EQ(r.operations, 0u);
+    EXPECT_EQ(r.output.base_complex.number_of_patches, 1u);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllSharedMeshes, OptimizerOnSharedMesh, ::testing::ValuesIn(shared_files()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string s = info.param.substr(0, info.param.find('.'));
+                           for(char& c : s) if(!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return s;
+                         });
+
+TEST(OptimizerSharedMeshes, FertilityFullRun)
+{
+  Mesh m;
+  ASSERT_TRUE(qms_test::read_shared_mesh("fertility_3357q.off", m));
+  Recording_visitor v;
+  const Report r = run_and_check(m, "fertility (full)", v, CGAL::parameters::random_seed(0));
+  EXPECT_FALSE(r.reached_maximum_number_of_operations);
+  EXPECT_LE(r.output.base_complex.number_of_patches, 2271u);
+  EXPECT_EQ(r.output.singular_vertices, 48u);
+  EXPECT_EQ(QMS::singular_valences(m).size(), 2u); // valences 3 and 5
+  std::cout << "  FERTILITY: " << r.input.faces << " quads / " << r.input.base_complex.number_of_patches
+            << " patches / " << r.input_q_helices << " helices -> " << r.output.faces << " quads / "
+            << r.output.base_complex.number_of_patches << " patches / " << r.output_q_helices
+            << " helices, " << r.output.singular_vertices << " singular; paper: 2387 quads, 526 patches, 46 -> 1 helices\n";
+  std::cout << "  trajectory (operations, faces, patches):";
+  for(const auto& p : r.trajectory) std::cout << " (" << p.operations << ", " << p.faces << ", " << p.patches << ")";
+  std::cout << std::endl;
+}
+
+TEST(OptimizerSharedMeshes, DrillholeAlreadyOptimizedStaysWithin216Patches)
+{
+  Mesh m;
+  ASSERT_TRUE(qms_test::read_shared_mesh("drillhole_1948q.off", m));
+  const Report r = QMS::optimize_base_complex(m);
+  EXPECT_EQ(r.input.base_complex.number_of_patches, 216u);
+  EXPECT_LE(r.output.base_complex.number_of_patches, 216u);
+  EXPECT_LE(count_patches(m), 216u);
+}
+
+// ---------------------------------------------------------------------------------------
+// After every applied operator
+// ---------------------------------------------------------------------------------------
+
+class OptimizerEveryOperator : public ::testing::TestWithParam<std::tuple<std::string, unsigned int> > {};
+
+TEST_P(OptimizerEveryOperator, InvariantsHoldAfterEachOperatorAndRound)
+{
+  const std::string file = std::get<0>(GetParam());
+  const unsigned int seed = std::get<1>(GetParam());
+  Mesh m;
+  if(file.rfind("generated:", 0) == 0)
+    QMS::make_quad_cube(8, m, 2);
+  else
+    ASSERT_TRUE(qms_test::read_shared_mesh(file, m));
+  const Invariants before(m);
+  Recording_visitor v;
+  v.invariants = &before;
+  run_and_check(m, file + " seed " + std::to_string(seed), v, CGAL::parameters::random_seed(seed));
+  EXPECT_TRUE(v.errors.empty());
+  std::cout << "    checked " << v.applied.size() << " applied operators and " << v.progress.size() << " rounds\n";
+}
+
+INSTANTIATE_TEST_SUITE_P(SharedAndGenerated, OptimizerEveryOperator,
+                         ::testing::Combine(::testing::Values(std::string("fertility_3357q.off"),
+                                                              std::string("botijo_miq_qex_1056q.obj"),
+                                                              std::string("halftunnel_784q_bnd.off"),
+                                                              std::string("generated:cube_8_shift2")),
+                                            ::testing::Values(0u, 1u, 2u)),
+                         [](const ::testing::TestParamInfo<std::tuple<std::string, unsigned int> >& info) {
+                           std::string s = std::get<0>(info.param);
+                           s = s.substr(0, s.find('.'));
+                           for(char& c : s) if(!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                           return s + "_seed" + std::to_string(std::get<1>(info.param));
+                         });
+
+// ---------------------------------------------------------------------------------------
+// Determinism
+// ---------------------------------------------------------------------------------------
+
+TEST(OptimizerDeterminism, SameSeedSameBytes)
+{
+  struct Case { std::string name; unsigned int seed; };
+  for(const Case& c : {Case{"fertility_3357q.off", 1}, Case{"botijo_miq_qex_1056q.obj", 2}, Case{"cube", 3}}) {
+    SCOPED_TRACE(c.name);
+    Mesh a, b;
+    if(c.name == "cube") {
+      QMS::make_quad_cube(8, a, 2);
+      QMS::make_quad_cube(8, b, 2);
+    } else {
+      ASSERT_TRUE(qms_test::read_shared_mesh(c.name, a));
+      ASSERT_TRUE(qms_test::read_shared_mesh(c.name, b));
+    }
+    ASSERT_EQ(off_string(a), off_string(b));
+    // Two operations are enough to tell (fertility with seed 1 is slow to run fully).
+    const auto np = QMS::parameters::maximum_number_of_operations(std::size_t(2), CGAL::parameters::random_seed(c.seed));
+    const Report ra = QMS::optimize_base_complex(a, np);
+    const Report rb = QMS::optimize_base_complex(b, np);
+    EXPECT_EQ(ra.operations, rb.operations);
+    EXPECT_EQ(ra.candidates_evaluated, rb.candidates_evaluated);
+    EXPECT_EQ(ra.output.base_complex.number_of_patches, rb.output.base_complex.number_of_patches);
+    const std::string sa = off_string(a), sb = off_string(b);
+    EXPECT_TRUE(sa == sb) << "outputs differ (" << sa.size() << " and " << sb.size() << " bytes)";
+    std::cout << "  " << c.name << " seed " << c.seed << ": " << ra.operations << " operations, "
+              << sa.size() << " bytes, identical: " << (sa == sb ? "yes" : "NO") << "\n";
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Interrupted runs
+// ---------------------------------------------------------------------------------------
+
+TEST(OptimizerBudget, OneAndThreeOperationsLeaveAValidMesh)
+{
+  for(const std::string name : {std::string("fertility_3357q.off"), std::string("cube")}) {
+    for(std::size_t budget : {std::size_t(1), std::size_t(3)}) {
+      SCOPED_TRACE(name + " budget " + std::to_string(budget));
+      Mesh m;
+      if(name == "cube") QMS::make_quad_cube(8, m, 1);
+      else ASSERT_TRUE(qms_test::read_shared_mesh(name, m));
+      const Invariants before(m);
+      Recording_visitor v;
+      v.invariants = &before;
+      const Report r = run_and_check(m, name + " max " + std::to_string(budget), v,
+                                     QMS::parameters::maximum_number_of_operations(budget));
+      EXPECT_LE(v.applied.size(), budget);
+      EXPECT_LE(r.operations, budget);
+      EXPECT_GE(r.operations, 1u) << "the run should apply something before its budget";
+      if(v.applied.size() < budget) {
+        EXPECT_FALSE(r.reached_maximum_number_of_operations) << "stopped before the budget";
+      } else if(r.operations == v.applied.size()) {
+        // The last state is the returned one: the flag says whether helices remained.
+        EXPECT_EQ(r.reached_maximum_number_of_operations, r.output_q_helices > 0);
+      }
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// Strong guarantee
+// ---------------------------------------------------------------------------------------
+
+TEST(OptimizerStrongGuarantee, VisitorThrowRestoresMeshAndUserMap)
+{
+  // Fertility with its sharp edges as user features (the optimizer applies 3 operators).
+  struct Throw { std::size_t applied, progress; };
+  for(const Throw t : {Throw{1, 0}, Throw{2, 0}, Throw{0, 1}}) {
+    SCOPED_TRACE("throw at applied " + std::to_string(t.applied) + ", progress " + std::to_string(t.progress));
+    Mesh m;
+    ASSERT_TRUE(qms_test::read_shared_mesh("fertility_3357q.off", m));
+    auto efm = m.add_property_map<Edge_index, bool>("e:user_feature", false).first;
+    CGAL::Polygon_mesh_processing::detect_sharp_edges(m, 60, efm);
+    std::vector<char> flags;
+    for(auto e : m.edges()) flags.push_back(efm[e]);
+    ASSERT_GT(std::count(flags.begin(), flags.end(), 1), 0);
+    const std::string off = off_string(m);
+    const std::vector<std::string> props = property_names(m);
+
+    Recording_visitor v;
+    v.throw_at_applied = t.applied;
+    v.throw_at_progress = t.progress;
+    EXPECT_THROW(QMS::optimize_base_complex(m, QMS::parameters::edge_is_feature_map(
+                                                 efm, CGAL::parameters::visitor(std::ref(v)))),
+                 Visitor_abort);
+    ASSERT_GE(v.applied.size(), std::max<std::size_t>(t.applied, 1)) << "the run must reach the throwing call";
+    EXPECT_TRUE(off_string(m) == off) << "mesh not restored byte-identically";
+    EXPECT_TRUE(CGAL::is_valid_polygon_mesh(m));
+    EXPECT_FALSE(m.has_garbage());
+    // The user's handle still works and holds the input flags.
+    ASSERT_EQ(m.number_of_edges(), flags.size());
+    std::size_t i = 0, differ = 0;
+    for(auto e : m.edges()) differ += (efm[e] != bool(flags[i++])) ? 1 : 0;
+    EXPECT_EQ(differ, 0u) << "user feature flags changed";
+    const auto found = m.property_map<Edge_index, bool>("e:user_feature");
+    ASSERT_TRUE(found.second);
+    i = 0; differ = 0;
+    for(auto e : m.edges()) differ += (found.first[e] != bool(flags[i++])) ? 1 : 0;
+    EXPECT_EQ(differ, 0u);
+    // "pm is restored exactly": no property map of the optimizer may be left behind.
+    EXPECT_EQ(property_names(m), props) << "the optimizer's own property maps are left on the mesh after a throw";
+
+    // And the mesh is still usable by the optimizer.
+    const Report r = QMS::optimize_base_complex(m, QMS::parameters::edge_is_feature_map(efm));
+    EXPECT_GE(r.operations, 1u);
+  }
+}
+
+TEST(OptimizerStrongGuarantee, NormalRunLeavesNoPropertyMapsBehind)
+{
+  Mesh m;
+  QMS::make_quad_cube(8, m, 1);
+  auto efm = m.add_property_map<Edge_index, bool>("e:user_feature", false).first;
+  const std::vector<std::string> props = property_names(m);
+  const Report r = QMS::optimize_base_complex(m, QMS::parameters::edge_is_feature_map(efm));
+  EXPECT_GE(r.operations, 1u);
+  EXPECT_EQ(property_names(m), props);
+}
+
+TEST(OptimizerStrongGuarantee, NonQuadInputThrowsAndLeavesMeshUnchanged)
+{
+  {
+    Mesh m;
+    CGAL::make_tetrahedron(K::Point_3(0, 0, 0), K::Point_3(1, 0, 0), K::Point_3(0, 1, 0), K::Point_3(0, 0, 1), m);
+    const std::string off = off_string(m);
+    const auto props = property_names(m);
+    EXPECT_THROW(QMS::optimize_base_complex(m), QMS::Invalid_quad_mesh);
+    EXPECT_EQ(off_string(m), off);
+    EXPECT_EQ(property_names(m), props);
+  }
+  {
+    // A quad cube with one face split into two triangles.
+    Mesh m;
+    QMS::make_quad_cube(3, m);
+    const auto h = halfedge(*m.faces().begin(), m);
+    CGAL::Euler::split_face(h, next(next(h, m), m), m);
+    const std::string off = off_string(m);
+    try {
+      QMS::optimize_base_complex(m);
+      ADD_FAILURE() << "no exception for a mixed mesh";
+    } catch(const QMS::Invalid_quad_mesh& e) {
+      std::cout << "  mixed mesh: " << e.what() << " [" << QMS::to_string(e.defect()) << "]\n";
+    }
+    EXPECT_EQ(off_string(m), off);
+  }
+  {
+    Mesh m;
+    EXPECT_THROW(QMS::optimize_base_complex(m), QMS::Invalid_quad_mesh) << "empty mesh";
+  }
+}
+
+// ---------------------------------------------------------------------------------------
+// The shifted cubes (the paper's Figure 1(b)): back to 6 patches, every quad kept
+// ---------------------------------------------------------------------------------------
+
+class OptimizerShiftedCube : public ::testing::TestWithParam<long> {};
+
+TEST_P(OptimizerShiftedCube, ReachesSixPatchesKeepingAllQuads)
+{
+  const long s = GetParam();
+  Mesh m;
+  QMS::make_quad_cube(8, m, s);
+  Recording_visitor v;
+  const Invariants before(m);
+  v.invariants = &before;
+  const Report r = run_and_check(m, "cube 8 band shift " + std::to_string(s), v, CGAL::parameters::random_seed(0));
+  std::cout << "    cube 8 shift " << s << ": " << r.output.base_complex.number_of_patches << " patches, "
+            << m.number_of_faces() << " faces, " << count_valence(m, 3) << " valence-3 vertices\n";
+  EXPECT_EQ(r.output.base_complex.number_of_patches, 6u);
+  EXPECT_EQ(m.number_of_faces(), 384u);
+  EXPECT_EQ(count_valence(m, 3), 8u);
+}
+
+INSTANTIATE_TEST_SUITE_P(BandShifts, OptimizerShiftedCube, ::testing::Values(1L, 2L, 3L, 4L),
+                         [](const ::testing::TestParamInfo<long>& info) { return "shift" + std::to_string(info.param); });
+
+// ---------------------------------------------------------------------------------------
+// Feature edges
+// ---------------------------------------------------------------------------------------
+
+TEST(OptimizerFeatures, FandiskFeaturesStayOnTheirLines)
+{
+  Mesh m;
+  ASSERT_TRUE(qms_test::read_shared_mesh("fandisk_qex_897q.obj", m));
+  auto efm = m.add_property_map<Edge_index, bool>("e:user_feature", false).first;
+  CGAL::Polygon_mesh_processing::detect_sharp_edges(m, 60, efm);
+  const auto np_features = QMS::parameters::edge_is_feature_map(efm);
+  const QMS::Quad_mesh_statistics in = QMS::compute_quad_mesh_statistics(m, np_features);
+  ASSERT_GT(in.base_complex_with_features.number_of_feature_edges, 0u);
+  std::vector<K::Segment_3> input_lines;
+  for(auto e : m.edges())
+    if(efm[e]) input_lines.emplace_back(m.point(source(halfedge(e, m), m)), m.point(target(halfedge(e, m), m)));
+  const auto singular = QMS::singular_valences(m);
+  double diag = QMS::bounding_box_diagonal(m);
+
+  Recording_visitor v;
+  const Invariants before(m);
+  v.invariants = &before;
+  v.mesh = &m;
+  const Report r = QMS::optimize_base_complex(m, QMS::parameters::edge_is_feature_map(
+                                                   efm, CGAL::parameters::visitor(std::ref(v))));
+  for(const auto& e : v.errors) ADD_FAILURE() << e;
+  const QMS::Quad_mesh_statistics out = QMS::compute_quad_mesh_statistics(m, np_features);
+  EXPECT_EQ(before.violations(m), "");
+  EXPECT_EQ(QMS::singular_valences(m), singular);
+  EXPECT_LE(out.base_complex_with_features.number_of_patches, in.base_complex_with_features.number_of_patches);
+  EXPECT_LE(out.base_complex_with_features.number_of_feature_edges_off_separatrices,
+            in.base_complex_with_features.number_of_feature_edges_off_separatrices);
+  EXPECT_LE(out.base_complex_with_features.number_of_feature_edges, in.base_complex_with_features.number_of_feature_edges);
+  EXPECT_EQ(r.output.base_complex_with_features.number_of_patches, out.base_complex_with_features.number_of_patches);
+  EXPECT_EQ(r.input.base_complex_with_features.number_of_patches, in.base_complex_with_features.number_of_patches);
+  // A feature edge is never shifted: both ends of every feature edge of the result lie on a
+  // feature line of the input.
+  double worst = 0;
+  for(auto e : m.edges()) {
+    if(!efm[e]) continue;
+    for(auto p : {m.point(source(halfedge(e, m), m)), m.point(target(halfedge(e, m), m))}) {
+      double best = (std::numeric_limits<double>::max)();
+      for(const auto& s : input_lines) best = (std::min)(best, CGAL::squared_distance(p, s));
+      worst = (std::max)(worst, std::sqrt(best));
+    }
+  }
+  EXPECT_LE(worst, 1e-6 * diag) << "a feature edge left the input's feature lines";
+  std::cout << "  fandisk with features: " << in.faces << " -> " << out.faces << " faces, patches "
+            << in.base_complex.number_of_patches << " -> " << out.base_complex.number_of_patches
+            << ", with features " << in.base_complex_with_features.number_of_patches << " -> "
+            << out.base_complex_with_features.number_of_patches << ", feature edges "
+            << in.base_complex_with_features.number_of_feature_edges << " -> "
+            << out.base_complex_with_features.number_of_feature_edges << " (off separatrices "
+            << in.base_complex_with_features.number_of_feature_edges_off_separatrices << " -> "
+            << out.base_complex_with_features.number_of_feature_edges_off_separatrices << "), operations "
+            << r.operations << ", worst feature drift " << worst / diag << " x diagonal\n";
+}
+
+TEST(OptimizerFeatures, FertilityWithFeaturesKeepsThem)
+{
+  // Fertility at 60 degrees has sharp edges and the optimizer does apply operators there.
+  Mesh m;
+  ASSERT_TRUE(qms_test::read_shared_mesh("fertility_3357q.off", m));
+  auto efm = m.add_property_map<Edge_index, bool>("e:user_feature", false).first;
+  CGAL::Polygon_mesh_processing::detect_sharp_edges(m, 60, efm);
+  const auto np_features = QMS::parameters::edge_is_feature_map(efm);
+  const QMS::Quad_mesh_statistics in = QMS::compute_quad_mesh_statistics(m, np_features);
+  std::vector<K::Segment_3> input_lines;
+  for(auto e : m.edges())
+    if(efm[e]) input_lines.emplace_back(m.point(source(halfedge(e, m), m)), m.point(target(halfedge(e, m), m)));
+  const Invariants before(m);
+  {
+    // The same without smoothing: tells the GP-operators' drift from the smoothing's.
+    Mesh copy = m;
+    auto cfm = copy.property_map<Edge_index, bool>("e:user_feature").first;
+    QMS::optimize_base_complex(copy, QMS::parameters::edge_is_feature_map(cfm,
+                                       QMS::parameters::number_of_smoothing_iterations(0u)));
+    double worst = 0;
+    std::size_t drifted = 0;
+    for(auto e : copy.edges()) {
+      if(!cfm[e]) continue;
+      for(auto p : {copy.point(source(halfedge(e, copy), copy)), copy.point(target(halfedge(e, copy), copy))}) {
+        double best = (std::numeric_limits<double>::max)();
+        for(const auto& sg : input_lines) best = (std::min)(best, CGAL::squared_distance(p, sg));
+        worst = (std::max)(worst, std::sqrt(best));
+        drifted += std::sqrt(best) > 1e-6 * QMS::bounding_box_diagonal(copy) ? 1 : 0;
+      }
+    }
+    std::cout << "  fertility with features, no smoothing: worst drift " << worst << ", " << drifted
+              << " feature-edge ends off the input feature lines\n";
+    EXPECT_LE(worst, 1e-6 * QMS::bounding_box_diagonal(copy)) << "without smoothing";
+  }
+  const Report r = QMS::optimize_base_complex(m, np_features);
+  const QMS::Quad_mesh_statistics out = QMS::compute_quad_mesh_statistics(m, np_features);
+  EXPECT_EQ(before.violations(m), "");
+  EXPECT_LE(out.base_complex_with_features.number_of_patches, in.base_complex_with_features.number_of_patches);
+  EXPECT_LE(out.base_complex_with_features.number_of_feature_edges_off_separatrices,
+            in.base_complex_with_features.number_of_feature_edges_off_separatrices);
+  double worst = 0;
+  for(auto e : m.edges()) {
+    if(!efm[e]) continue;
+    for(auto p : {m.point(source(halfedge(e, m), m)), m.point(target(halfedge(e, m), m))}) {
+      double best = (std::numeric_limits<double>::max)();
+      for(const auto& s : input_lines) best = (std::min)(best, CGAL::squared_distance(p, s));
+      worst = (std::max)(worst, std::sqrt(best));
+    }
+  }
+  std::size_t drifted_vertices = 0, drifted_corners = 0;
+  for(auto v : m.vertices()) {
+    std::size_t incident = 0;
+    for(auto h : CGAL::halfedges_around_target(v, m)) incident += efm[edge(h, m)] ? 1 : 0;
+    if(incident == 0) continue;
+    double best = (std::numeric_limits<double>::max)();
+    for(const auto& s : input_lines) best = (std::min)(best, CGAL::squared_distance(m.point(v), s));
+    if(std::sqrt(best) > 1e-6 * QMS::bounding_box_diagonal(m)) {
+      ++drifted_vertices;
+      drifted_corners += incident != 2 ? 1 : 0;
+    }
+  }
+  std::cout << "  fertility with features: " << drifted_vertices << " feature vertices off the input feature lines ("
+            << drifted_corners << " with != 2 feature edges)\n";
+  EXPECT_LE(worst, 1e-6 * QMS::bounding_box_diagonal(m));
+  std::cout << "  fertility with features: operations " << r.operations << ", patches with features "
+            << in.base_complex_with_features.number_of_patches << " -> " << out.base_complex_with_features.number_of_patches
+            << ", feature edges " << in.base_complex_with_features.number_of_feature_edges << " -> "
+            << out.base_complex_with_features.number_of_feature_edges << ", worst drift " << worst << "\n";
+}
