@@ -46,7 +46,7 @@ struct Printing_visitor : QMS::Base_complex_optimization_visitor_base
   void on_operator_applied(const GPOperator& op, const QMS::Base_complex_optimization_candidate& c)
   {
     ++applied;
-    std::cout << "  applied: " << op.steps.size() << " steps against a pitch-" << c.helix_pitch
+    std::cout << "  applied: " << op.steps.size() << " steps against a helix of pitch " << c.helix_pitch
               << " helix (" << c.helix_winding_number << " windings): patches " << c.patches_before
               << " -> " << c.patches_after << ", " << c.removed_faces << " quads removed\n";
   }
