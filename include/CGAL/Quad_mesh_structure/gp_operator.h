@@ -160,6 +160,12 @@ public:
   /// Upper bound on breadth-first searches per `find()` / `close()` (default 64).
   void set_maximum_number_of_searches(std::size_t n) { m_max_searches = n; }
 
+  /// Makes the search prefer cycles with fewer collapse steps (fewer removed faces): each
+  /// step into the collapse state costs `1 + c` instead of 1, and the cheapest cycle is found
+  /// with `boost::dijkstra_shortest_paths_no_color_map`. `c = 0` (the default) is the paper's
+  /// breadth-first search for the shortest cycle.
+  void set_collapse_cost(double c) { m_search->set_collapse_cost(c); }
+
   /// Whether the static exclusions (features, frozen elements, direct singular merges,
   /// boundary) allow the graph vertex (`h`, `op`).
   bool is_allowed(halfedge_descriptor h, Atomic_operation op) const

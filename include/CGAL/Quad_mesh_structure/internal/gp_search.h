@@ -12,6 +12,9 @@
 #include <CGAL/Quad_mesh_structure/internal/gp_execution.h>
 
 #include <boost/graph/breadth_first_search.hpp>
+#include <boost/graph/dijkstra_shortest_paths_no_color_map.hpp>
+#include <boost/property_map/property_map.hpp>
+#include <limits>
 #include <boost/graph/filtered_graph.hpp>
 #include <boost/graph/graph_concepts.hpp>
 #include <boost/property_map/property_map.hpp>
@@ -211,8 +214,87 @@ public:
 
   /// Shortest path from `src` to `goal` (goal may equal src: a cycle) with
   /// boost::breadth_first_visit; `path` receives src .. last vertex before goal.
+  /// Extra cost of a step into the collapse state (0: plain breadth-first search, shortest
+  /// cycles). With a positive cost the search is BGL's Dijkstra over step weights
+  /// 1 + cost * [collapse], so cycles that remove fewer faces are preferred.
+  void set_collapse_cost(double c) { m_collapse_cost = c; }
+  double collapse_cost() const { return m_collapse_cost; }
+
+  // Dijkstra's early exit: the next vertex is no closer than the best way into the goal.
+  struct Dijkstra_done {};
+  struct Dijkstra_visitor : public boost::default_dijkstra_visitor
+  {
+    std::size_t goal = 0;
+    const std::vector<double>* dist = nullptr;
+    double* best = nullptr;
+    std::size_t* last = nullptr;
+    double collapse_cost = 0;
+    template <class G>
+    void examine_vertex(std::size_t u, const G&) const
+    {
+      if((*dist)[u] >= *best) throw Dijkstra_done();
+    }
+    template <class E, class G>
+    void examine_edge(const E& e, const G&) const
+    {
+      if(e.target != goal) return;
+      const double w = 1. + (State_machine_graph<FaceGraph>::operation(e.target) == Atomic_operation::collapse ? collapse_cost : 0.);
+      if((*dist)[e.source] + w < *best) { *best = (*dist)[e.source] + w; *last = e.source; }
+    }
+  };
+  struct Step_weight
+  {
+    typedef State_machine_edge key_type;
+    typedef double value_type;
+    typedef double reference;
+    typedef boost::readable_property_map_tag category;
+    double collapse_cost = 0;
+    friend double get(const Step_weight& w, const State_machine_edge& e)
+    {
+      return 1. + (State_machine_graph<FaceGraph>::operation(e.target) == Atomic_operation::collapse ? w.collapse_cost : 0.);
+    }
+  };
+
+  bool bgl_cheapest_path(std::size_t src, std::size_t goal, std::vector<std::size_t>& path)
+  {
+    const Filtered_graph fg = filtered_graph();
+    const std::size_t n = m_pred.size();
+    m_dist.assign(n, (std::numeric_limits<double>::max)());
+    m_dpred.resize(n);
+    double best = (std::numeric_limits<double>::max)();
+    std::size_t last = gp_npos;
+    Dijkstra_visitor vis;
+    vis.goal = goal;
+    vis.dist = &m_dist;
+    vis.best = &best;
+    vis.last = &last;
+    vis.collapse_cost = m_collapse_cost;
+    Step_weight w;
+    w.collapse_cost = m_collapse_cost;
+    try {
+      boost::dijkstra_shortest_paths_no_color_map(fg, src,
+        boost::predecessor_map(boost::make_iterator_property_map(m_dpred.begin(), boost::typed_identity_property_map<std::size_t>()))
+        .distance_map(boost::make_iterator_property_map(m_dist.begin(), boost::typed_identity_property_map<std::size_t>()))
+        .weight_map(w)
+        .vertex_index_map(boost::typed_identity_property_map<std::size_t>())
+        .visitor(vis));
+    } catch(const Dijkstra_done&) {}
+    m_last_visited = 0;
+    if(last == gp_npos) return false;
+    path.clear();
+    for(std::size_t v = last; v != src; v = m_dpred[v]) {
+      path.push_back(v);
+      if(path.size() > n || m_dpred[v] == v) return false;
+    }
+    path.push_back(src);
+    std::reverse(path.begin(), path.end());
+    return true;
+  }
+
   bool bgl_shortest_path(std::size_t src, std::size_t goal, std::vector<std::size_t>& path)
   {
+    if(m_collapse_cost > 0)
+      return bgl_cheapest_path(src, goal, path);
     new_color_epoch();
     m_queue.clear();
     bool done = false;
@@ -334,6 +416,9 @@ private:
   Epoch m_forbid_epoch_counter, m_fv_epoch_counter, m_pe_epoch_counter;
   unsigned m_forbid_epoch = 0, m_fv_epoch = 0;
   std::vector<std::uint32_t> m_pred;
+  double m_collapse_cost = 0;
+  std::vector<double> m_dist;
+  std::vector<std::size_t> m_dpred;
   std::vector<unsigned> m_forbid_stamp;
   std::vector<std::uint8_t> m_static_ok;
   std::vector<unsigned> m_fv_stamp, m_pe_stamp;
