@@ -127,6 +127,9 @@ def main():
     ap.add_argument("--max-seconds", type=float, default=600.0, help="timeout per mesh and command")
     ap.add_argument("--meshes", nargs="*", default=None,
                     help="subset: file names or prefixes (e.g. fertility cube_shift2)")
+    ap.add_argument("--source-note", default="",
+                    help="what the CLI binary was built from (e.g. 'commit abc1234, clean'); the script "
+                         "only sees the repository's state when it writes the table")
     ap.add_argument("--extra-optimize-args", default="", help="passed to every optimize call")
     args = ap.parse_args()
 
@@ -195,7 +198,9 @@ def main():
     L.append("")
     L.append("    " + cmd.strip())
     L.append("")
-    L.append("- measured on commit `%s` (%s)%s" % (commit, subject,
+    if args.source_note:
+        L.append("- CLI built from: " + args.source_note)
+    L.append("- repository HEAD when written: `%s` (%s)%s" % (commit, subject,
              "" if not dirty else ", **with uncommitted changes to**: " +
              ", ".join("`%s`" % l[3:] for l in dirty.splitlines() if l.strip())))
     L.append("- CLI: `%s` (binary built %s); date: %s" % (

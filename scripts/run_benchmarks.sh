@@ -47,7 +47,7 @@ python3 - "$OUT_DIR" <<'EOF'
 import glob, json, os, sys
 out = sys.argv[1]
 rows = {}
-print("\n== summary (real time per iteration; counters) ==")
+print("\n== summary (real and CPU time per iteration; counters) ==")
 for f in sorted(glob.glob(os.path.join(out, "bench_*.json"))):
     try:
         data = json.load(open(f))
@@ -59,28 +59,31 @@ for f in sorted(glob.glob(os.path.join(out, "bench_*.json"))):
             continue
         scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b.get("time_unit", "ns")]
         secs = b["real_time"] * scale
-        rows[b["name"]] = dict(b, seconds=secs)
+        cpu = b["cpu_time"] * scale
+        rows[b["name"]] = dict(b, seconds=secs, cpu_seconds=cpu)
         keys = [k for k in ("quads", "quads_in", "quads_out", "patches", "patches_in", "patches_out",
                             "operations", "s_per_op", "us_per_quad", "median_us", "p95_us", "peak_MiB")
                 if k in b]
         extra = " ".join("%s=%.4g" % (k, b[k]) for k in keys)
         err = (" ERROR: " + b["error_message"]) if b.get("error_occurred") else ""
-        print("%-48s %12.4g s  %s%s" % (b["name"], secs, extra, err))
-print("machine: %s cores, %s MHz; library build: %s" % (ctx.get("num_cpus"), ctx.get("mhz_per_cpu"),
-                                                      ctx.get("library_build_type")))
+        print("%-48s %10.4g s real %10.4g s cpu  %s%s" % (b["name"], secs, cpu, extra, err))
+print("machine: %s cores, %s MHz, load average %s (a shared machine inflates real time: compare CPU time)"
+      % (ctx.get("num_cpus"), ctx.get("mhz_per_cpu"), ctx.get("load_avg")))
 
 def find(prefix):
     return [r for n, r in rows.items() if n.startswith(prefix)]
 
 print("\n== targets (issue 6) ==")
+def secs(r):
+    return "%.3g s real, %.3g s cpu" % (r["seconds"], r["cpu_seconds"])
 def line(what, measured, target, ok):
-    print("%-46s %-28s %-14s %s" % (what, measured, target,
+    print("%-46s %-34s %-18s %s" % (what, measured, target,
                                     "-" if ok is None else ("met" if ok else "MISSED")))
 r = find("BM_Optimizer_Fertility")
-line("fertility_3357q full optimization", "%.3g s" % r[0]["seconds"] if r else "not run", "<= 1 s",
+line("fertility_3357q full optimization", secs(r[0]) if r else "not run", "<= 1 s",
      (r[0]["seconds"] <= 1) if r else None)
 r = [x for x in find("BM_Optimizer_Dragon_Full/0")]
-line("dragon_qex_23157q full optimization", "%.3g s" % r[0]["seconds"] if r else "not run", "<= 10 s",
+line("dragon_qex_23157q full optimization", secs(r[0]) if r else "not run", "<= 10 s",
      (r[0]["seconds"] <= 10) if r else None)
 bc = find("BM_BaseComplex_Dragon")
 worst = max((x["us_per_quad"] for x in bc if "us_per_quad" in x), default=None)
