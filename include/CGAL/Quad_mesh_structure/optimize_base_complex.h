@@ -18,6 +18,10 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
+#include <array>
+#include <memory>
+#include <set>
+#include <type_traits>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -68,7 +72,7 @@ std::size_t count_patches(const Mesh& m)
 }
 
 // Sum of |pitch| x length over the minimal helices: lower when helices lose pitch or
-// shrink; used to rank lossless operators that do not improve the base complex.
+// shrink; orders the lossless operators tried first when the optimizer looks ahead.
 template <class Detection>
 double helix_potential(const Detection& d)
 {
@@ -87,18 +91,225 @@ void restore_in_place(CGAL::Surface_mesh<Point>& m, const CGAL::Surface_mesh<Poi
   m.join(snapshot);
 }
 
+// The optimizer's machinery: expanding a mesh state into its evaluated helix corrections,
+// and the lossless look-ahead.
+template <class Point, class Visitor>
+class Base_complex_optimizer
+{
+public:
+  typedef CGAL::Surface_mesh<Point> Mesh;
+  typedef typename Mesh::Edge_index Edge_index;
+  typedef typename Mesh::Vertex_index Vertex_index;
+
+  struct Evaluated
+  {
+    GP_operator<Mesh> op;
+    Base_complex_optimization_candidate info;
+    double score = 0;
+    std::shared_ptr<Mesh> child; // the state after `op` (kept for the look-ahead only)
+  };
+
+  struct Settings
+  {
+    bool allow_merges = false;
+    double face_weight = 2.;
+    std::uint32_t seed = 0;
+    std::size_t columns_per_helix = 6;
+    std::size_t improving_helices_per_round = 10; // helices with an improving correction to compare
+    std::size_t helices_per_round = 80;          // helices tried at most per round (cost bound)
+    std::size_t lookahead_depth = 4;
+    std::size_t lookahead_nodes = 40;
+    double collapse_cost = 0; // see GP_operator_finder::set_collapse_cost()
+    std::size_t minimum_faces = 0;
+  };
+
+  Base_complex_optimizer(const Settings& s, Visitor& v, Base_complex_optimization_report& r)
+    : settings_(s), visitor_(v), report_(r) {}
+
+  static auto features(Mesh& m) { return m.template property_map<Edge_index, bool>("e:qms_optimizer_feature").first; }
+  static auto constrained(Mesh& m) { return m.template property_map<Vertex_index, bool>("v:qms_optimizer_constrained").first; }
+  auto gp_parameters(Mesh& m) const
+  {
+    return parameters::edge_is_feature_map(features(m), parameters::allow_singularity_merges(settings_.allow_merges,
+             CGAL::parameters::vertex_is_constrained_map(constrained(m))));
+  }
+
+  // Evaluates the corrections of the helices of `m` (in order of decreasing winding number).
+  // Normal mode: stops once `improving_helices_per_round` helices have a correction that
+  // improves the score. Lossless mode: only corrections removing no face, children kept.
+  std::vector<Evaluated> expand(Mesh& m, std::size_t patches, bool lossless, std::uint32_t round_seed,
+                                Q_helix_detection_result<Mesh>* detection_out = nullptr)
+  {
+    CGAL::Real_timer timer;
+    timer.start();
+    const Dual_parametric_lines<Mesh> lines(m);
+    Q_helix_detection_result<Mesh> detection = detect_q_helices(lines);
+    timer.stop();
+    report_.seconds_detection += timer.time();
+    auto& helices = detection.helices;
+    std::stable_sort(helices.begin(), helices.end(), [](const auto& a, const auto& b) {
+      if(a.winding_number != b.winding_number) return a.winding_number > b.winding_number;
+      return a.length > b.length;
+    });
+    if(!lossless)
+      visitor_.on_helices_detected(detection);
+    // Shifts beside pitch-0 loops are never allowed.
+    std::vector<char> protected_loops(num_halfedges(m), 0);
+    for(const auto& loop : detection.pitch_zero_loops)
+      internal::mark_side_halfedges(loop, m, protected_loops);
+
+    std::vector<Evaluated> out;
+    std::size_t improving_helices = 0;
+    GP_operator_finder<Mesh> finder(m, gp_parameters(m));
+    finder.set_collapse_cost(settings_.collapse_cost);
+    std::size_t tried = 0;
+    for(const auto& helix : helices) {
+      if(++tried > settings_.helices_per_round)
+        break;
+      if(!lossless)
+        visitor_.on_helix_selected(helix);
+      // The bundle: the lines of all helices with this |pitch| and turn length.
+      std::vector<char> region(num_faces(m), 0);
+      for(const auto& other : helices)
+        if(std::abs(other.pitch) == std::abs(helix.pitch) && other.turn_length == helix.turn_length)
+          for(auto h : lines.line(other.line).halfedges)
+            region[m.face(h)] = 1;
+      // Helices with two or more windings outside the bundle keep their pitch.
+      std::vector<char> protect = protected_loops;
+      for(const auto& other : helices)
+        if(other.winding_number >= 2. && &other != &helix)
+          internal::mark_side_halfedges(other, m, protect, &region);
+
+      timer.reset(); timer.start();
+      auto corrections = q_helix_corrections(finder, m, helix, region, protect, settings_.columns_per_helix, round_seed);
+      timer.stop();
+      report_.seconds_search += timer.time();
+      if(corrections.empty()) {
+        ++report_.helices_without_operator;
+        continue;
+      }
+      timer.reset(); timer.start();
+      bool improving = false;
+      for(auto& c : corrections) {
+        if(lossless && c.gp_operator.predicted_removed_faces != 0)
+          continue;
+        if(m.number_of_faces() < settings_.minimum_faces + c.gp_operator.predicted_removed_faces)
+          continue;
+        auto trial = std::make_shared<Mesh>(m);
+        const GP_execution_result r = execute_gp_operator(*trial, c.gp_operator, gp_parameters(*trial));
+        ++report_.candidates_evaluated;
+        if(!r)
+          continue;
+        Evaluated e;
+        e.op = std::move(c.gp_operator);
+        e.info.helix_pitch = helix.pitch;
+        e.info.helix_winding_number = helix.winding_number;
+        e.info.patches_before = patches;
+        e.info.faces_before = m.number_of_faces();
+        e.info.closed_column = c.closed_column;
+        e.info.patches_after = count_patches(*trial);
+        e.info.removed_faces = r.removed_faces;
+        // Efficiency: patches gained per quad lost (+1, so lossless gains rank by size).
+        e.score = e.info.patches_after < patches
+                    ? double(patches - e.info.patches_after) / (1. + double(r.removed_faces)) : 0.;
+        if(is_improving(e))
+          improving = true;
+        if(lossless) {
+          trial->collect_garbage();
+          e.child = trial;
+        }
+        out.push_back(std::move(e));
+      }
+      timer.stop();
+      report_.seconds_evaluation += timer.time();
+      if(improving && !lossless && ++improving_helices >= settings_.improving_helices_per_round)
+        break;
+    }
+    if(detection_out)
+      *detection_out = std::move(detection);
+    return out;
+  }
+
+  // An operator worth applying: fewer patches, and more than `face_weight` patches gained
+  // per quad removed.
+  bool is_improving(const Evaluated& e) const
+  {
+    return e.info.patches_after < e.info.patches_before &&
+           double(e.info.patches_before - e.info.patches_after) > settings_.face_weight * double(e.info.removed_faces);
+  }
+
+  // A signature of a mesh state for the look-ahead's visited set.
+  static std::vector<long> signature(std::size_t patches, const Mesh& m, const Q_helix_detection_result<Mesh>& d)
+  {
+    std::vector<long> sig;
+    sig.push_back(long(patches));
+    sig.push_back(long(m.number_of_faces()));
+    std::vector<std::array<long, 3> > hs;
+    for(const auto& h : d.helices) hs.push_back({long(h.pitch), long(h.turn_length), long(h.length)});
+    std::sort(hs.begin(), hs.end());
+    for(const auto& h : hs) sig.insert(sig.end(), h.begin(), h.end());
+    return sig;
+  }
+
+  // Depth-first search over lossless GP-operators (worse states allowed) for a state with
+  // fewer than `target` patches; the shifted cubes need up to three worse states on the way.
+  // Returns the state and the operators leading to it.
+  bool lookahead(Mesh& m, std::size_t patches, std::size_t target, std::size_t depth,
+                 std::set<std::vector<long> >& visited, std::size_t& nodes,
+                 std::vector<Evaluated>& path, std::shared_ptr<Mesh>& found)
+  {
+    if(depth == 0 || nodes >= settings_.lookahead_nodes)
+      return false;
+    ++nodes;
+    std::vector<Evaluated> children = expand(m, patches, true, settings_.seed + std::uint32_t(nodes));
+    // Children with new states only, fewest patches first, then lower helix potential.
+    std::vector<std::pair<double, std::size_t> > order;
+    std::vector<std::vector<long> > sigs(children.size());
+    for(std::size_t i = 0; i < children.size(); ++i) {
+      const auto d = detect_q_helices(*children[i].child);
+      sigs[i] = signature(children[i].info.patches_after, *children[i].child, d);
+      if(visited.count(sigs[i]))
+        continue;
+      visited.insert(sigs[i]);
+      if(children[i].info.patches_after < target) {
+        path.push_back(children[i]);
+        found = children[i].child;
+        return true;
+      }
+      order.emplace_back(double(children[i].info.patches_after) * 1e9 + helix_potential(d), i);
+    }
+    std::sort(order.begin(), order.end());
+    for(const auto& o : order) {
+      Evaluated& c = children[o.second];
+      path.push_back(c);
+      if(lookahead(*c.child, c.info.patches_after, target, depth - 1, visited, nodes, path, found))
+        return true;
+      path.pop_back();
+    }
+    return false;
+  }
+
+private:
+  Settings settings_;
+  Visitor& visitor_;
+  Base_complex_optimization_report& report_;
+};
+
 } // namespace internal
 
-/// Optimizes the base complex of the all-quad mesh `pm` without changing its singularities:
-/// repeatedly detects the minimal q-helices, and for the helices in order of decreasing
-/// winding number computes their GP-operator corrections (`q_helix_corrections()`, both shift
-/// directions, several columns), trial-executes each on a copy and applies the one with the
-/// fewest base-complex patches — counting each removed quad as one more patch, so that an
-/// operator must gain more patches than it loses quads —, provided it lowers that score.
-/// Pitch-0 quad loops are protected (no shift of an edge beside them), as are helices with
-/// at least two windings outside the bundle being repaired. After every operator the mesh is
-/// relaxed tangentially (projected onto the input surface). Stops when no helix has an
-/// improving operator or after `maximum_number_of_operations`.
+/// Optimizes the base complex of the all-quad mesh `pm` without changing its singularities
+/// (Section 3 of the paper, with trial evaluation). Each round detects the minimal q-helices
+/// and, for the helices in order of decreasing winding number, computes their GP-operator
+/// corrections (`q_helix_corrections()`: columns across the helix bundle, both shift
+/// directions), trial-executes each on a copy and counts the base-complex patches it leaves.
+/// Of the corrections of the first ten helices that have an improving one, the operator with
+/// the most patches gained per quad removed is applied (an operator improves if it gains more
+/// than `face_loss_weight` patches per removed quad). Pitch-0 quad loops are protected (no
+/// shift of an edge beside them), as are helices with at least two windings outside the
+/// bundle being repaired. When no operator improves, a bounded depth-first look-ahead over
+/// lossless operators (shift rings, worse states allowed) searches for a better state — the
+/// cubes with a shifted band need it. After every operator the mesh is relaxed tangentially
+/// (projected onto the input surface). The mesh with the fewest patches seen is returned.
 ///
 /// The returned mesh is a valid all-quad `Surface_mesh` with the same Euler characteristic
 /// and the same singular vertices (valences) as the input; its garbage is collected (indices
@@ -140,6 +351,11 @@ void restore_in_place(CGAL::Surface_mesh<Point>& m, const CGAL::Surface_mesh<Poi
 ///       an operator is applied only if it gains more patches than this times the quads it removes}
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{`2.0`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{minimum_number_of_faces}
+///     \cgalParamDescription{no GP-operator is applied that would leave fewer faces}
+///     \cgalParamType{std::size_t}
+///     \cgalParamDefault{`0`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{maximum_number_of_operations}
 ///     \cgalParamDescription{upper bound on applied GP-operators}
@@ -202,8 +418,6 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
     const auto gp_np = parameters::edge_is_feature_map(features,
                          parameters::allow_singularity_merges(allow_merges,
                            CGAL::parameters::vertex_is_constrained_map(constrained)));
-    const auto smooth_np = parameters::edge_is_feature_map(features,
-                             CGAL::parameters::vertex_is_constrained_map(constrained));
     const Smoothing_reference<Point> reference(input_snapshot, features);
 
     std::size_t patches = report.input.base_complex.number_of_patches;
@@ -211,126 +425,59 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
     std::size_t best_patches = patches, best_operations = 0;
     report.trajectory.push_back({0, pm.number_of_faces(), patches});
     CGAL::Real_timer timer;
-    // Quads lost count as this many extra patches when candidates are ranked.
-    const double face_weight = choose_parameter(get_parameter(np, internal_np::face_loss_weight), 2.0);
-    // Consecutive lossless non-improving operators allowed before the optimizer must improve.
-    const std::size_t maximum_detours = 3;
-    std::size_t detours_left = maximum_detours;
+    typedef internal::Base_complex_optimizer<Point, std::remove_reference_t<decltype(visitor)> > Optimizer;
+    typename Optimizer::Settings settings;
+    settings.allow_merges = allow_merges;
+    settings.face_weight = choose_parameter(get_parameter(np, internal_np::face_loss_weight), 0.0);
+    settings.seed = seed;
+    settings.minimum_faces = choose_parameter(get_parameter(np, internal_np::minimum_number_of_faces), std::size_t(0));
+    Optimizer optimizer(settings, visitor, report);
+    std::set<std::vector<long> > visited; // states the look-ahead went through
 
     for(;;) {
-      timer.reset(); timer.start();
-      const Dual_parametric_lines<Mesh> lines(pm);
-      Q_helix_detection_result<Mesh> detection = detect_q_helices(lines);
-      timer.stop();
-      report.seconds_detection += timer.time();
+      Q_helix_detection_result<Mesh> detection;
+      std::vector<typename Optimizer::Evaluated> candidates =
+        optimizer.expand(pm, patches, false, seed + std::uint32_t(report.rounds), &detection);
       if(report.rounds == 0)
         report.input_q_helices = detection.helices.size();
+      report.output_q_helices = detection.helices.size();
       ++report.rounds;
-      visitor.on_helices_detected(detection);
       if(report.operations >= max_ops) {
         report.reached_maximum_number_of_operations = !detection.helices.empty();
         break;
       }
-
-      auto& helices = detection.helices;
-      const double current_potential = internal::helix_potential(detection);
-      std::stable_sort(helices.begin(), helices.end(), [](const auto& a, const auto& b) {
-        if(a.winding_number != b.winding_number) return a.winding_number > b.winding_number;
-        return a.length > b.length;
-      });
-      // Shifts beside pitch-0 loops are never allowed.
-      std::vector<char> protected_loops(num_halfedges(pm), 0);
-      for(const auto& loop : detection.pitch_zero_loops)
-        internal::mark_side_halfedges(loop, pm, protected_loops);
-
-      GP_operator_finder<Mesh> finder(pm, gp_np);
-      bool applied = false;
-      for(const auto& helix : helices) {
-        visitor.on_helix_selected(helix);
-        // The bundle: the lines of all helices with this |pitch| and turn length.
-        std::vector<char> region(num_faces(pm), 0);
-        for(const auto& other : helices)
-          if(std::abs(other.pitch) == std::abs(helix.pitch) && other.turn_length == helix.turn_length)
-            for(auto h : lines.line(other.line).halfedges)
-              region[pm.face(h)] = 1;
-        // Helices with two or more windings outside the bundle keep their pitch.
-        std::vector<char> protect = protected_loops;
-        for(const auto& other : helices)
-          if(other.winding_number >= 2. && &other != &helix)
-            internal::mark_side_halfedges(other, pm, protect, &region);
-
-        timer.reset(); timer.start();
-        auto corrections = q_helix_corrections(finder, pm, helix, region, protect, 6,
-                                               seed + std::uint32_t(report.rounds));
-        timer.stop();
-        report.seconds_search += timer.time();
-        if(corrections.empty()) {
-          ++report.helices_without_operator;
-          continue;
-        }
-        // Trial-execute every correction on a copy and score it.
-        timer.reset(); timer.start();
-        std::size_t best_index = corrections.size(), detour_index = corrections.size();
-        double best_score = (std::numeric_limits<double>::max)();
-        double best_detour_potential = current_potential;
-        std::vector<Base_complex_optimization_candidate> cand(corrections.size());
-        for(std::size_t i = 0; i < corrections.size(); ++i) {
-          Mesh trial = pm;
-          auto trial_features = trial.template property_map<Edge_index, bool>("e:qms_optimizer_feature").first;
-          auto trial_constrained = trial.template property_map<Vertex_index, bool>("v:qms_optimizer_constrained").first;
-          const GP_execution_result r = execute_gp_operator(trial, corrections[i].gp_operator,
-            parameters::edge_is_feature_map(trial_features, parameters::allow_singularity_merges(allow_merges,
-              CGAL::parameters::vertex_is_constrained_map(trial_constrained))));
-          ++report.candidates_evaluated;
-          cand[i].helix_pitch = helix.pitch;
-          cand[i].helix_winding_number = helix.winding_number;
-          cand[i].patches_before = patches;
-          cand[i].faces_before = pm.number_of_faces();
-          cand[i].closed_column = corrections[i].closed_column;
-          if(!r) {
-            cand[i].patches_after = patches;
-            continue;
-          }
-          cand[i].patches_after = internal::count_patches(trial);
-          cand[i].removed_faces = r.removed_faces;
-          const double score = double(cand[i].patches_after) + face_weight * double(r.removed_faces);
-          if(cand[i].patches_after < patches && score < double(patches) && score < best_score) {
-            best_score = score;
-            best_index = i;
-          }
-          // A lossless operator that leaves the base complex no better may still be the way
-          // out (the shift-2 cube needs a worse state first): rank it by the helices left.
-          if(best_index == corrections.size() && r.removed_faces == 0 && detours_left > 0) {
-            const double phi = internal::helix_potential(detect_q_helices(trial));
-            if(phi < best_detour_potential) {
-              best_detour_potential = phi;
-              detour_index = i;
-            }
-          }
-        }
-        if(best_index == corrections.size() && detour_index < corrections.size()) {
-          best_index = detour_index;
-          --detours_left;
-        }
-        timer.stop();
-        report.seconds_evaluation += timer.time();
-        for(std::size_t i = 0; i < corrections.size(); ++i)
-          if(i != best_index)
-            visitor.on_operator_rejected(corrections[i].gp_operator, cand[i]);
-        if(best_index == corrections.size())
-          continue;
-        const GP_execution_result r = execute_gp_operator(pm, corrections[best_index].gp_operator, gp_np);
+      std::size_t best_index = candidates.size();
+      for(std::size_t i = 0; i < candidates.size(); ++i) {
+        const auto& c = candidates[i];
+        if(optimizer.is_improving(c) && (best_index == candidates.size() || c.score > candidates[best_index].score))
+          best_index = i;
+      }
+      for(std::size_t i = 0; i < candidates.size(); ++i)
+        if(i != best_index)
+          visitor.on_operator_rejected(candidates[i].op, candidates[i].info);
+      if(best_index < candidates.size()) {
+        const GP_execution_result r = execute_gp_operator(pm, candidates[best_index].op, gp_np);
         if(!r)
-          continue; // cannot differ from the trial; kept as a guard
+          break; // cannot differ from the trial; kept as a guard
         pm.collect_garbage();
         ++report.operations;
-        patches = cand[best_index].patches_after;
-        visitor.on_operator_applied(corrections[best_index].gp_operator, cand[best_index]);
-        applied = true;
-        break;
+        patches = candidates[best_index].info.patches_after;
+        visitor.on_operator_applied(candidates[best_index].op, candidates[best_index].info);
+      } else {
+        // Stuck: look for lossless operators through worse states to a better one.
+        std::vector<typename Optimizer::Evaluated> path;
+        std::shared_ptr<Mesh> found;
+        std::size_t nodes = 0;
+        visited.insert(Optimizer::signature(patches, pm, detection));
+        if(!optimizer.lookahead(pm, patches, best_patches, settings.lookahead_depth, visited, nodes, path, found))
+          break;
+        internal::restore_in_place(pm, *found);
+        for(const auto& step : path) {
+          ++report.operations;
+          visitor.on_operator_applied(step.op, step.info);
+        }
+        patches = path.back().info.patches_after;
       }
-      if(!applied)
-        break;
       timer.reset(); timer.start();
       if(smoothing > 0)
         smooth_tangentially(pm, reference, parameters::edge_is_feature_map(features,
@@ -340,7 +487,6 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
       report.seconds_smoothing += timer.time();
       report.trajectory.push_back({report.operations, pm.number_of_faces(), patches});
       if(patches < best_patches) {
-        detours_left = maximum_detours; // detours are budgeted between new bests only
         best = pm;
         best_patches = patches;
         best_operations = report.operations;
@@ -358,9 +504,9 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
     if(best_operations != report.operations) {
       internal::restore_in_place(pm, best);
       report.operations = best_operations;
-      report.trajectory.resize(best_operations + 1);
+      while(!report.trajectory.empty() && report.trajectory.back().operations > best_operations)
+        report.trajectory.pop_back();
     }
-    (void)smooth_np;
     timer.reset(); timer.start();
     if(smoothing > 0 && report.operations > 0)
       smooth_tangentially(pm, reference, parameters::edge_is_feature_map(features,

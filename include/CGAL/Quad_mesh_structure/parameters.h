@@ -22,6 +22,7 @@ enum number_of_smoothing_iterations_t { number_of_smoothing_iterations };
 enum repair_polygon_soup_t { repair_polygon_soup };
 enum edge_is_frozen_t { edge_is_frozen };
 enum face_loss_weight_t { face_loss_weight };
+enum minimum_number_of_faces_t { minimum_number_of_faces };
 } // namespace internal_np
 
 /// \ingroup PkgQuadMeshStructureNamedParameters
@@ -79,6 +80,9 @@ CGAL_QMS_NAMED_PARAMETER(edge_is_frozen_t, edge_is_frozen_map)
 /// `double`: how many base-complex patches one removed quad costs when the optimizer ranks
 /// GP-operators.
 CGAL_QMS_NAMED_PARAMETER(face_loss_weight_t, face_loss_weight)
+
+/// `std::size_t`: the optimizer never applies a GP-operator that would leave fewer faces.
+CGAL_QMS_NAMED_PARAMETER(minimum_number_of_faces_t, minimum_number_of_faces)
 
 #undef CGAL_QMS_NAMED_PARAMETER
 
