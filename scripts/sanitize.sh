@@ -4,8 +4,11 @@
 # assertions on: no NDEBUG), builds the CLI and every test_* target and runs them with ctest.
 # Any sanitizer report fails the run.
 #   SANITIZE_JOBS=1 bash scripts/sanitize.sh          # build/test parallelism (default nproc)
-#   SANITIZE_CTEST_EXCLUDE='GpOperators\.Soak' ...    # extra ctest -E regex for tests too slow
-#                                                      # under ASan (consumer_project is always out)
+#   SANITIZE_CTEST_EXCLUDE='Suite\.Test' ...          # extra ctest -E regex (consumer_project is
+#                                                      # always out: it only re-runs cmake)
+#   SANITIZE_SLOW_TESTS='' ...                         # run the tests that are skipped by default
+#                                                      # because ASan makes them take > 90 s each
+#                                                      # (they run unsanitized in scripts/test.sh)
 #   SANITIZE_CTEST_ARGS='-R BadInput' ...             # more ctest arguments
 #   SANITIZE_TARGETS='test_robustness' ...            # only these test targets
 set -euo pipefail
@@ -26,7 +29,12 @@ for t in quad_mesh_structure $targets; do
 done
 echo "sanitize: built in $(( $(date +%s) - start )) s"
 exclude='^consumer_project$|_NOT_BUILT$'
+# Measured under ASan+UBSan (-O1): these two exhaustive GP-operator searches take > 90 s
+# each; every other test of test_gp_operators takes < 60 s.
+slow=${SANITIZE_SLOW_TESTS-'^GPSearch\.(EveryStartOnFandisk|RandomStartsOnFertility)$'}
+[ -n "$slow" ] && exclude="$exclude|$slow"
 [ -n "${SANITIZE_CTEST_EXCLUDE:-}" ] && exclude="$exclude|$SANITIZE_CTEST_EXCLUDE"
+echo "sanitize: ctest -E '$exclude'"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 cd "$build"
