@@ -50,7 +50,8 @@ const char* usage_text =
   "  quad_mesh_structure stats MESH [--json FILE|-] [--helices FILE] [--feature-angle DEG] [--repair]\n"
   "  quad_mesh_structure base-complex MESH OUT [--patches OUT.ply] [--feature-angle DEG] [--repair]\n"
   "  quad_mesh_structure optimize IN OUT [--json FILE|-] [--feature-angle DEG] [--allow-singularity-merges]\n"
-  "                     [--smoothing-iterations N] [--seed N] [--max-operations N] [--face-loss-weight W] [--quiet]\n"
+  "                     [--smoothing-iterations N] [--seed N] [--max-operations N] [--face-loss-weight W]\n"
+  "                     [--min-faces N] [--quiet]\n"
   "  quad_mesh_structure demo [--output-dir DIR]\n"
   "MESH: an all-quad OFF, OBJ or PLY file. --repair orients flipped faces and drops isolated\n"
   "vertices instead of rejecting the file. --feature-angle marks edges whose dihedral angle\n"
@@ -333,7 +334,8 @@ Optimize_result optimize_mesh(Mesh& m, Mesh::Property_map<Mesh::Edge_index, bool
   const unsigned seed = unsigned(a.has("--seed") ? parse_count(a.get("--seed"), "--seed") : 0);
   const std::size_t max_ops = a.has("--max-operations") ? parse_count(a.get("--max-operations"), "--max-operations")
                                                        : (std::numeric_limits<std::size_t>::max)();
-  const double w = a.has("--face-loss-weight") ? parse_double(a.get("--face-loss-weight"), "--face-loss-weight") : 2.0;
+  const double w = a.has("--face-loss-weight") ? parse_double(a.get("--face-loss-weight"), "--face-loss-weight") : 0.0;
+  const std::size_t min_faces = a.has("--min-faces") ? parse_count(a.get("--min-faces"), "--min-faces") : 0;
   Optimize_result r;
   r.report = QMS::optimize_base_complex(m,
     QMS::parameters::edge_is_feature_map(efm,
@@ -341,7 +343,8 @@ Optimize_result optimize_mesh(Mesh& m, Mesh::Property_map<Mesh::Edge_index, bool
     QMS::parameters::number_of_smoothing_iterations(smoothing,
     QMS::parameters::maximum_number_of_operations(max_ops,
     QMS::parameters::face_loss_weight(w,
-    CGAL::parameters::random_seed(seed).visitor(std::ref(visitor))))))));
+    QMS::parameters::minimum_number_of_faces(min_faces,
+    CGAL::parameters::random_seed(seed).visitor(std::ref(visitor)))))))));
   r.hausdorff_relative = QMS::relative_Hausdorff_distance(input, m);
   r.jacobian = QMS::scaled_jacobian_statistics(m);
   return r;
@@ -386,7 +389,7 @@ int cmd_optimize(int argc, char** argv)
 {
   const Args a = parse(argc, argv, 2, {"--repair", "--allow-singularity-merges", "--quiet"},
                        {"--json", "--feature-angle", "--smoothing-iterations", "--seed", "--max-operations",
-                        "--face-loss-weight"});
+                        "--face-loss-weight", "--min-faces"});
   if(a.positional.size() != 2) throw Usage_error("optimize takes IN and OUT");
   Mesh m;
   read_mesh(a.positional[0], m, a.has("--repair"));
