@@ -402,6 +402,7 @@ TEST(OptimizerDeterminism, SameSeedSameBytes)
     const auto np = QMS::parameters::maximum_number_of_operations(std::size_t(2), CGAL::parameters::random_seed(c.seed));
     const Report ra = QMS::optimize_base_complex(a, np);
     const Report rb = QMS::optimize_base_complex(b, np);
+    EXPECT_LE(ra.operations, 2u) << "maximum_number_of_operations(2) exceeded";
     EXPECT_EQ(ra.operations, rb.operations);
     EXPECT_EQ(ra.candidates_evaluated, rb.candidates_evaluated);
     EXPECT_EQ(ra.output.base_complex.number_of_patches, rb.output.base_complex.number_of_patches);
