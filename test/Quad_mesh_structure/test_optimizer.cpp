@@ -387,7 +387,7 @@ INSTANTIATE_TEST_SUITE_P(SharedAndGenerated, OptimizerEveryOperator,
 TEST(OptimizerDeterminism, SameSeedSameBytes)
 {
   struct Case { std::string name; unsigned int seed; };
-  for(const Case& c : {Case{"fertility_3357q.off", 1}, Case{"botijo_miq_qex_1056q.obj", 2}, Case{"cube", 3}}) {
+  for(const Case& c : {Case{"fertility_3357q.off", 0}, Case{"botijo_miq_qex_1056q.obj", 1}, Case{"cube", 3}}) {
     SCOPED_TRACE(c.name);
     Mesh a, b;
     if(c.name == "cube") {
@@ -441,6 +441,20 @@ TEST(OptimizerBudget, OneAndThreeOperationsLeaveAValidMesh)
       }
     }
   }
+}
+
+TEST(OptimizerBudget, BudgetHoldsWhenOneRoundAppliesSeveralOperators)
+{
+  // Fertility with seed 1: the look-ahead finds a path of several lossless operators in one
+  // round; the budget must still bound what is applied and reported.
+  Mesh m;
+  ASSERT_TRUE(qms_test::read_shared_mesh("fertility_3357q.off", m));
+  Recording_visitor v;
+  const Report r = QMS::optimize_base_complex(
+    m, QMS::parameters::maximum_number_of_operations(std::size_t(2), CGAL::parameters::random_seed(1).visitor(std::ref(v))));
+  std::cout << "  fertility seed 1 max 2: " << r.operations << " operations, " << v.applied.size() << " applied\n";
+  EXPECT_LE(r.operations, 2u);
+  EXPECT_LE(v.applied.size(), 2u);
 }
 
 // ---------------------------------------------------------------------------------------
