@@ -47,7 +47,7 @@ struct Printing_visitor : QMS::Base_complex_optimization_visitor_base
   {
     ++applied;
     std::cout << "  applied: " << op.steps.size() << " steps against a helix of pitch " << c.helix_pitch
-              << " helix (" << c.helix_winding_number << " windings): patches " << c.patches_before
+              << " (" << c.helix_winding_number << " windings): patches " << c.patches_before
               << " -> " << c.patches_after << ", " << c.removed_faces << " quads removed\n";
   }
   void on_progress(const QMS::Base_complex_optimization_progress& p)
