@@ -25,18 +25,23 @@
 namespace CGAL {
 namespace Quad_mesh_structure {
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
 /// The atomic operations of a GP-operator (Figure 3); also the states of the automaton of
 /// Figure 4. The numeric value is the state part of a state-machine graph vertex.
 enum class Atomic_operation : unsigned char { shift_left = 0, collapse = 1, shift_right = 2 };
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
 /// A transition of the automaton of Figure 4: leave the entered quad with `turn` and
 /// continue in `state`.
 struct State_transition
 {
+  /// how the walker leaves the quad it entered
   Turn turn;
+  /// the state (atomic operation) of the next step
   Atomic_operation state;
 };
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
 /// The transitions allowed from `s` (Figure 4): straight keeps the state; from shift-left
 /// only a right turn into collapse; from collapse a left turn into shift-left or a right turn
 /// into shift-right; from shift-right only a left turn into collapse. Never turning twice
@@ -61,6 +66,7 @@ inline int automaton_transitions(Atomic_operation s, State_transition out[3])
   }
 }
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
 /// `true` if the automaton of Figure 4 allows `from` followed by `to` after leaving the
 /// quad with `turn`.
 inline bool is_automaton_transition(Atomic_operation from, Turn turn, Atomic_operation to)
@@ -73,21 +79,28 @@ inline bool is_automaton_transition(Atomic_operation from, Turn turn, Atomic_ope
   return false;
 }
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
 /// An edge of the state-machine graph: from `source` the walker leaves the entered quad with
 /// `turn` and reaches `target`.
 struct State_machine_edge
 {
+  /// the graph vertex the edge leaves
   std::size_t source = 0;
+  /// the graph vertex the edge enters
   std::size_t target = 0;
+  /// how the walker leaves the quad entered at `source` (the automaton transition taken)
   Turn turn = Turn::straight;
 
+  /// Equal if `source` and `target` are equal (`turn` follows from them).
   friend bool operator==(const State_machine_edge& a, const State_machine_edge& b)
   {
     return a.source == b.source && a.target == b.target;
   }
+  /// `!(a == b)`
   friend bool operator!=(const State_machine_edge& a, const State_machine_edge& b) { return !(a == b); }
 };
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
 /// The state-machine graph of a quad mesh (Figure 7(a)): a directed graph with three vertices
 /// per dual halfedge whose paths are exactly the dual paths compatible with the automaton
 /// of Figure 4. Models `IncidenceGraph` and `VertexListGraph` through the
@@ -101,10 +114,15 @@ template <class FaceGraph>
 class State_machine_graph
 {
 public:
+  /// the graph traits of the quad mesh
   typedef boost::graph_traits<FaceGraph> Face_graph_traits;
+  /// a halfedge of the quad mesh, i.e. a dual halfedge
   typedef typename Face_graph_traits::halfedge_descriptor halfedge_descriptor;
+  /// a graph vertex: `3 * index(h) + state` for dual halfedge `h` in a state
   typedef std::size_t vertex_descriptor;
+  /// a graph edge
   typedef State_machine_edge edge_descriptor;
+  /// the halfedge index map of the quad mesh the graph numbers its vertices with
   typedef typename CGAL::GetInitializedHalfedgeIndexMap<FaceGraph>::const_type Halfedge_index_map;
 
   /// Out-edge iterator: enumerates the automaton transitions of the source state. The edge
@@ -116,6 +134,7 @@ public:
   {
   public:
     Out_edge_iterator() = default;
+    /// The iterator at the `k`-th of the `n` out-edges of `v` in `g` (`k == n`: past the end).
     Out_edge_iterator(const State_machine_graph* g, vertex_descriptor v, int k, int n)
       : m_g(g), m_v(v), m_k(k), m_n(n)
     {
@@ -149,14 +168,19 @@ public:
       m_halfedges[get(m_hidx, h)] = h;
   }
 
+  /// The quad mesh of the graph.
   const FaceGraph& face_graph() const { return *m_g; }
+  /// The halfedge index map of the quad mesh.
   const Halfedge_index_map& halfedge_index_map() const { return m_hidx; }
 
   /// Size of the halfedge index space (removed halfedges of a `Surface_mesh` included).
   std::size_t number_of_halfedge_indices() const { return m_halfedges.size(); }
+  /// Number of graph vertices: three per halfedge index.
   std::size_t number_of_graph_vertices() const { return 3 * m_halfedges.size(); }
 
+  /// The index of halfedge `h` in the halfedge index map.
   std::size_t index(halfedge_descriptor h) const { return std::size_t(get(m_hidx, h)); }
+  /// The halfedge of index `i` (the null halfedge for a removed halfedge).
   halfedge_descriptor halfedge_of_index(std::size_t i) const { return m_halfedges[i]; }
 
   /// The graph vertex of dual halfedge `h` in state `op`.
@@ -192,6 +216,7 @@ public:
     return e;
   }
 
+  /// The out-edges of `v`, one per automaton transition (see `out_degree()`).
   std::pair<Out_edge_iterator, Out_edge_iterator> out_edges(vertex_descriptor v) const
   {
     const int n = int(out_degree(v));
@@ -207,6 +232,7 @@ private:
 } // namespace Quad_mesh_structure
 } // namespace CGAL
 
+/// \cond SKIP_IN_MANUAL
 namespace boost {
 
 /// `IncidenceGraph` and `VertexListGraph` traits of the state-machine graph.
@@ -243,10 +269,13 @@ struct graph_traits<const CGAL::Quad_mesh_structure::State_machine_graph<FaceGra
 {};
 
 } // namespace boost
+/// \endcond
 
 namespace CGAL {
 namespace Quad_mesh_structure {
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
+/// BGL `IncidenceGraph` interface: the out-edges of graph vertex `v` of `g`.
 template <class FaceGraph>
 std::pair<typename State_machine_graph<FaceGraph>::Out_edge_iterator,
           typename State_machine_graph<FaceGraph>::Out_edge_iterator>
@@ -255,24 +284,33 @@ out_edges(std::size_t v, const State_machine_graph<FaceGraph>& g)
   return g.out_edges(v);
 }
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
+/// BGL `IncidenceGraph` interface: the number of out-edges of graph vertex `v` of `g`.
 template <class FaceGraph>
 std::size_t out_degree(std::size_t v, const State_machine_graph<FaceGraph>& g)
 {
   return g.out_degree(v);
 }
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
+/// BGL `IncidenceGraph` interface: the source vertex of `e`.
 template <class FaceGraph>
 std::size_t source(const State_machine_edge& e, const State_machine_graph<FaceGraph>&)
 {
   return e.source;
 }
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
+/// BGL `IncidenceGraph` interface: the target vertex of `e`.
 template <class FaceGraph>
 std::size_t target(const State_machine_edge& e, const State_machine_graph<FaceGraph>&)
 {
   return e.target;
 }
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
+/// BGL `VertexListGraph` interface: all graph vertices of `g`, the integers from 0 up to
+/// `num_vertices(g)` excluded, including those of removed halfedges (which have no out-edge).
 template <class FaceGraph>
 std::pair<boost::counting_iterator<std::size_t>, boost::counting_iterator<std::size_t> >
 vertices(const State_machine_graph<FaceGraph>& g)
@@ -281,6 +319,8 @@ vertices(const State_machine_graph<FaceGraph>& g)
                         boost::counting_iterator<std::size_t>(g.number_of_graph_vertices()));
 }
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
+/// BGL `VertexListGraph` interface: `g.number_of_graph_vertices()`.
 template <class FaceGraph>
 std::size_t num_vertices(const State_machine_graph<FaceGraph>& g)
 {
