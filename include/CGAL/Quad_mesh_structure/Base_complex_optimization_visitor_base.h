@@ -8,6 +8,7 @@
 namespace CGAL {
 namespace Quad_mesh_structure {
 
+/// \ingroup PkgQuadMeshStructureOptimizerRef
 /// What the optimizer did in one round, passed to `on_progress()`.
 struct Base_complex_optimization_progress
 {
@@ -20,16 +21,26 @@ struct Base_complex_optimization_progress
   double seconds = 0;                  ///< since the optimizer started
 };
 
+/// \ingroup PkgQuadMeshStructureOptimizerRef
 /// One candidate GP-operator evaluated by the optimizer.
 struct Base_complex_optimization_candidate
 {
+  /// signed pitch of the helix the operator corrects
   int helix_pitch = 0;
+  /// winding number of that helix
   double helix_winding_number = 0;
+  /// base-complex patches before the operator
   std::size_t patches_before = 0, patches_after = 0;
+  /// faces before the operator
   std::size_t faces_before = 0, removed_faces = 0;
   bool closed_column = false;   ///< a pure shift ring (no search needed)
+  /// \var patches_after
+  /// base-complex patches after the operator (from its trial execution)
+  /// \var removed_faces
+  /// faces the operator removes
 };
 
+/// \ingroup PkgQuadMeshStructureOptimizerRef
 /// A visitor with empty callbacks; derive from it and override (by name hiding) what you need.
 /// Every callback may throw to abort the optimization: the mesh is then restored exactly.
 struct Base_complex_optimization_visitor_base

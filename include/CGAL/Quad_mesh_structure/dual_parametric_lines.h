@@ -29,10 +29,12 @@
 namespace CGAL {
 namespace Quad_mesh_structure {
 
+/// \ingroup PkgQuadMeshStructureDualRef
 /// One directed dual parametric line.
 template <class FaceGraph>
 struct Dual_parametric_line
 {
+  /// a halfedge of the mesh, i.e. a dual halfedge
   typedef typename boost::graph_traits<FaceGraph>::halfedge_descriptor halfedge_descriptor;
   /// the dual halfedges in walking order; `halfedges[i]` leaves the i-th face of the line.
   /// For an open line the first face has its entry edge on the boundary and the last
@@ -49,6 +51,7 @@ struct Dual_parametric_line
   bool is_simple_loop() const { return closed && number_of_self_intersections == 0; }
 };
 
+/// \ingroup PkgQuadMeshStructureDualRef
 /// All dual parametric lines of an all-quad mesh, with per dual halfedge its line, its
 /// position on the line and the position of the next self-intersection (the speed-up data
 /// of the paper's Section 3).
@@ -59,11 +62,16 @@ template <class FaceGraph>
 class Dual_parametric_lines
 {
 public:
+  /// the graph traits of the mesh
   typedef boost::graph_traits<FaceGraph> GT;
+  /// a halfedge of the mesh, i.e. a dual halfedge
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  /// a face of the mesh
   typedef typename GT::face_descriptor face_descriptor;
+  /// one directed line
   typedef Dual_parametric_line<FaceGraph> Line;
 
+  /// "no line" / "no position": the value for border halfedges and for positions past the end
   static constexpr std::size_t npos = (std::numeric_limits<std::size_t>::max)();
 
   /// Traces all lines of `g`, which must be an all-quad mesh.
@@ -87,9 +95,13 @@ public:
     build();
   }
 
+  /// the mesh the lines were traced on
   const FaceGraph& graph() const { return g_; }
+  /// all directed lines; each undirected line appears twice, once per direction
   const std::vector<Line>& lines() const { return lines_; }
+  /// the directed line of index `i`
   const Line& line(std::size_t i) const { return lines_[i]; }
+  /// number of directed lines (twice the number of undirected lines)
   std::size_t number_of_lines() const { return lines_.size(); }
   /// number of undirected lines (each counted once, not once per direction)
   std::size_t number_of_undirected_lines() const { return lines_.size() / 2; }

@@ -28,26 +28,32 @@
 namespace CGAL {
 namespace Quad_mesh_structure {
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
 /// One step of a GP-operator: the atomic operation applied to the edge of dual halfedge
 /// `halfedge` while the walker leaves face(halfedge) for face(opposite(halfedge)).
 template <class FaceGraph>
 struct GP_operator_step
 {
+  /// the dual halfedge of the step (the walker leaves its face across its edge)
   typename boost::graph_traits<FaceGraph>::halfedge_descriptor halfedge;
+  /// the atomic operation applied to the edge of `halfedge`
   Atomic_operation operation;
 };
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
 /// A GP-operator: a cycle of the state-machine graph, in execution order from its start
 /// vertex. Valid only for the mesh state it was found on.
 template <class FaceGraph>
 struct GP_operator
 {
+  /// the steps in execution order; the last one leads back to the first
   std::vector<GP_operator_step<FaceGraph> > steps;
   /// faces the operator removes: its collapse steps minus the collapse steps the execution
   /// skips (second passes through faces removed earlier by the same operator)
   std::size_t predicted_removed_faces = 0;
   /// breadth-first searches the iterative search needed (1: the first cycle was valid)
   std::size_t number_of_searches = 0;
+  /// number of steps whose operation is `Atomic_operation::collapse`
   std::size_t number_of_collapses() const
   {
     std::size_t n = 0;
@@ -56,15 +62,20 @@ struct GP_operator
   }
 };
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
 /// Result of `execute_gp_operator()`.
 struct GP_execution_result
 {
+  /// `GP_execution_status::success`, or why the operator was not executed (`to_string()`
+  /// gives a short description)
   GP_execution_status status = GP_execution_status::success;
   std::size_t failed_step = 0;   ///< the failing step, or the number of steps if a final check failed
   std::size_t removed_faces = 0; ///< faces removed (0 unless `status` is `success`)
+  /// `true` if the operator was executed (`status` is `success`)
   explicit operator bool() const { return status == GP_execution_status::success; }
 };
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
 /// Counters a `GP_operator_finder` accumulates over all its searches.
 struct GP_search_statistics
 {
@@ -77,6 +88,7 @@ struct GP_search_statistics
   std::size_t trial_rejections_by_status[16] = {};
 };
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
 /// Why the last search of a `GP_operator_finder` ended without an operator.
 enum class GP_search_status {
   found = 0,
@@ -93,6 +105,7 @@ using Gp_vpm = typename CGAL::GetVertexPointMap<FaceGraph, NamedParameters>::typ
 
 } // namespace internal
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
 /// Searches GP-operators on one state of a mesh. Building it costs time linear in the mesh
 /// size (index tables, flags, scratch arrays); afterwards every search costs what it visits.
 /// Rebuild it after the mesh changes (for example after `execute()`).
@@ -107,13 +120,19 @@ template <class FaceGraph,
 class GP_operator_finder
 {
 public:
+  /// the graph traits of the mesh
   typedef boost::graph_traits<FaceGraph> GT;
+  /// a halfedge of the mesh, i.e. a dual halfedge
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
+  /// the state-machine graph type
   typedef State_machine_graph<FaceGraph> Graph;
+  /// a step of a GP-operator
   typedef GP_operator_step<FaceGraph> Step;
+  /// \cond SKIP_IN_MANUAL
   typedef internal::Gp_context<FaceGraph, VertexPointMap> Context;
   typedef internal::Gp_search<FaceGraph, VertexPointMap> Search;
   typedef internal::Gp_executor<FaceGraph, VertexPointMap> Executor;
+  /// \endcond
 
   /// \cgalNamedParamsBegin
   ///   \cgalParamNBegin{vertex_point_map}
@@ -213,6 +232,7 @@ public:
 
   /// Status and number of breadth-first searches of the last `find()` / `close()`.
   GP_search_status last_status() const { return m_status; }
+  /// Number of breadth-first searches of the last `find()` / `close()`.
   std::size_t last_number_of_searches() const { return m_searches; }
   /// Trial executions that rejected a post-evaluated cycle in the last call.
   std::size_t last_number_of_rejected_trials() const { return m_rejected_trials; }
@@ -241,8 +261,10 @@ public:
     m_search->set_prefix(std::vector<std::size_t>(1, v0));
     return m_search->hand_rolled_shortest_path(v0, v0, cycle);
   }
+  /// Graph vertices visited by the last shortest-cycle search; for benchmarks.
   std::size_t last_number_of_visited_vertices() const { return m_search->last_number_of_visited_vertices(); }
 
+  /// \cond SKIP_IN_MANUAL
   /// Internal: runs `steps` on the mesh. On failure the mesh is as before; on success it is
   /// left modified until `commit()` (removes the disconnected elements) or `rollback()`.
   template <class Steps>
@@ -272,9 +294,10 @@ public:
   }
   /// Internal: (kept, removed) halfedges of the edges glued by the last successful run.
   const std::vector<std::pair<halfedge_descriptor, halfedge_descriptor> >& last_glued_edges() const { return m_glued; }
+  /// \endcond
 
   /// Post-evaluation of a closed cycle of steps (exposed for poly-chord collapse): returns
-  /// `false` if the face-visit rule rejects it, else the predicted removed faces.
+  /// `std::nullopt` if the face-visit rule rejects it, else the predicted removed faces.
   std::optional<std::size_t> post_evaluate(const std::vector<Step>& steps)
   {
     std::vector<std::size_t> cycle;
@@ -375,6 +398,7 @@ private:
   std::vector<std::pair<halfedge_descriptor, halfedge_descriptor> > m_glued;
 };
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
 /// Finds a GP-operator starting with `op` on dual halfedge `h` (see
 /// `GP_operator_finder::find()`). Builds a finder, so it costs time linear in the mesh size;
 /// use a `GP_operator_finder` for many searches on the same mesh. `g` is left unchanged.
@@ -415,6 +439,7 @@ find_gp_operator(FaceGraph& g, typename boost::graph_traits<FaceGraph>::halfedge
   return finder.find(h, op);
 }
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
 /// Extends the open dual path `open_path` to a GP-operator, searching from its last to its
 /// first vertex and never using a step of `forbidden_steps` (Section 2.5, step 4); see
 /// `GP_operator_finder::close()`. Named parameters as for `find_gp_operator()`.
@@ -427,6 +452,7 @@ close_gp_operator(FaceGraph& g, const std::vector<GP_operator_step<FaceGraph> >&
   return finder.close(open_path, forbidden_steps);
 }
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
 /// Executes the GP-operator `op` on `g`, the mesh state it was found on: the atomic
 /// operations in step order, 2-gons removed as they appear, collapsed vertices merged at the
 /// midpoint (or at the more constrained vertex: boundary, feature, singular). Strong

@@ -30,33 +30,59 @@
 namespace CGAL {
 namespace Quad_mesh_structure {
 
+/// \ingroup PkgQuadMeshStructureOptimizerRef
 /// Thrown by `optimize_base_complex()` for a mesh it cannot work on (not all quads, invalid
 /// halfedge structure, empty); the mesh is untouched. `defect()` says which check failed.
 class Invalid_quad_mesh : public std::invalid_argument
 {
 public:
+  /// The exception for defect `d`, with message `what`.
   Invalid_quad_mesh(Mesh_defect d, const std::string& what) : std::invalid_argument(what), defect_(d) {}
+  /// The check of `check_quad_mesh()` that failed.
   Mesh_defect defect() const { return defect_; }
 
 private:
   Mesh_defect defect_;
 };
 
+/// \ingroup PkgQuadMeshStructureOptimizerRef
 /// What `optimize_base_complex()` did.
 struct Base_complex_optimization_report
 {
+  /// the figures of the input mesh
   Quad_mesh_statistics input, output;
+  /// minimal q-helices of the input mesh
   std::size_t input_q_helices = 0, output_q_helices = 0;
   std::size_t operations = 0;           ///< GP-operators applied (in the returned mesh's history)
   std::size_t rounds = 0;               ///< helix detections
   std::size_t candidates_evaluated = 0; ///< GP-operators found and trial-executed
   std::size_t helices_without_operator = 0; ///< helix attempts where no GP-operator was found
+  /// whether the optimizer stopped because of `maximum_number_of_operations`
   bool reached_maximum_number_of_operations = false;
+  /// seconds spent detecting q-helices
   double seconds_detection = 0, seconds_search = 0, seconds_evaluation = 0, seconds_smoothing = 0;
   double seconds = 0;                   ///< total
-  /// (operations, faces, patches) after every applied operator, starting with the input
+  /// (operations, faces, patches) of the input and after every round that applied operators
+  /// (one, or several along a look-ahead path), up to the returned mesh
   struct Trajectory_point { std::size_t operations, faces, patches; };
+  /// the trajectory of the optimization, starting with the input
   std::vector<Trajectory_point> trajectory;
+  /// \var output
+  /// the figures of the returned mesh
+  /// \var output_q_helices
+  /// minimal q-helices of the returned mesh
+  /// \var seconds_search
+  /// seconds spent searching GP-operators (`q_helix_corrections()`)
+  /// \var seconds_evaluation
+  /// seconds spent trial-executing candidates and counting their patches
+  /// \var seconds_smoothing
+  /// seconds spent in tangential smoothing
+  /// \var Trajectory_point::operations
+  /// operators applied so far
+  /// \var Trajectory_point::faces
+  /// faces of the mesh at that point
+  /// \var Trajectory_point::patches
+  /// base-complex patches at that point
 };
 
 namespace internal {
@@ -297,6 +323,7 @@ private:
 
 } // namespace internal
 
+/// \ingroup PkgQuadMeshStructureOptimizerRef
 /// Optimizes the base complex of the all-quad mesh `pm` without changing its singularities
 /// (Section 3 of the paper, with trial evaluation). Each round detects the minimal q-helices
 /// and, for the helices in order of decreasing winding number, computes their GP-operator
@@ -350,7 +377,7 @@ private:
 ///     \cgalParamDescription{how many patches a removed quad costs when operators are ranked:
 ///       an operator is applied only if it gains more patches than this times the quads it removes}
 ///     \cgalParamType{double}
-///     \cgalParamDefault{`2.0`}
+///     \cgalParamDefault{`0.0` (any operator that removes patches improves)}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{minimum_number_of_faces}
 ///     \cgalParamDescription{no GP-operator is applied that would leave fewer faces}

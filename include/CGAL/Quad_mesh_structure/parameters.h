@@ -63,10 +63,11 @@ CGAL_QMS_NAMED_PARAMETER(edge_is_feature_t, edge_is_feature_map)
 CGAL_QMS_NAMED_PARAMETER(allow_singularity_merges_t, allow_singularity_merges)
 /// \ingroup PkgQuadMeshStructureNamedParameters
 /// `std::size_t`: upper bound on the number of GP-operators the optimizer applies.
+/// Default: unlimited.
 CGAL_QMS_NAMED_PARAMETER(maximum_number_of_operations_t, maximum_number_of_operations)
 /// \ingroup PkgQuadMeshStructureNamedParameters
 /// `unsigned int`: tangential smoothing iterations after each helix removal (Section 3,
-/// step 3 of the paper).
+/// step 3 of the paper). Default: `2`.
 CGAL_QMS_NAMED_PARAMETER(number_of_smoothing_iterations_t, number_of_smoothing_iterations)
 /// \ingroup PkgQuadMeshStructureNamedParameters
 /// `bool`: whether `read_quad_mesh()` may orient an inconsistently oriented polygon soup and
@@ -77,11 +78,15 @@ CGAL_QMS_NAMED_PARAMETER(repair_polygon_soup_t, repair_polygon_soup)
 /// that no atomic operation of a GP-operator may shift or collapse. Default: no frozen edge.
 CGAL_QMS_NAMED_PARAMETER(edge_is_frozen_t, edge_is_frozen_map)
 
+/// \ingroup PkgQuadMeshStructureNamedParameters
 /// `double`: how many base-complex patches one removed quad costs when the optimizer ranks
-/// GP-operators.
+/// GP-operators: an operator is applied only if it removes more patches than this times the
+/// quads it removes. Default: `0.0`.
 CGAL_QMS_NAMED_PARAMETER(face_loss_weight_t, face_loss_weight)
 
+/// \ingroup PkgQuadMeshStructureNamedParameters
 /// `std::size_t`: the optimizer never applies a GP-operator that would leave fewer faces.
+/// Default: `0`.
 CGAL_QMS_NAMED_PARAMETER(minimum_number_of_faces_t, minimum_number_of_faces)
 
 #undef CGAL_QMS_NAMED_PARAMETER

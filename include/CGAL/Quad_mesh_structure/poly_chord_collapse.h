@@ -13,6 +13,7 @@
 namespace CGAL {
 namespace Quad_mesh_structure {
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
 /// The poly-chord through dual halfedge `h`: the dual halfedges met walking straight from `h`
 /// until it comes back, `h` first. Empty if the walk reaches the boundary (an open
 /// poly-chord, which no GP-operator can collapse) or if `h` is a boundary halfedge.
@@ -37,6 +38,7 @@ poly_chord(const FaceGraph& g, typename boost::graph_traits<FaceGraph>::halfedge
   return loop;
 }
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
 /// The GP-operator that collapses the poly-chord through `h` (all steps collapses), checked
 /// by a trial execution; `std::nullopt` if the poly-chord is open or its collapse is not
 /// executable (link condition, singular or feature merges, frozen elements). A
@@ -79,6 +81,7 @@ poly_chord_collapse_operator(FaceGraph& g, typename boost::graph_traits<FaceGrap
   return std::nullopt;
 }
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
 /// Collapses the poly-chord through dual halfedge `h`: every edge it crosses is collapsed
 /// and its quads disappear. Strong guarantee: on failure `g` is unchanged. Returns the
 /// status and the number of removed faces.

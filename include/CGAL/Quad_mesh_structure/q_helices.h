@@ -55,10 +55,12 @@
 namespace CGAL {
 namespace Quad_mesh_structure {
 
+/// \ingroup PkgQuadMeshStructureHelicesRef
 /// A q-helix (or, with `pitch == 0`, a self-intersection-free quad loop).
 template <class FaceGraph>
 struct Q_helix
 {
+  /// a halfedge of the mesh, i.e. a dual halfedge
   typedef typename boost::graph_traits<FaceGraph>::halfedge_descriptor halfedge_descriptor;
   int pitch = 0;                 ///< signed: > 0 right-handed (left side steps), < 0 left-handed
   std::size_t turn_length = 0;   ///< tau: steps along the line equal to |pitch| side steps
@@ -73,6 +75,7 @@ struct Q_helix
   std::size_t number_of_anchors = 0;
 };
 
+/// \ingroup PkgQuadMeshStructureHelicesRef
 /// What `detect_q_helices()` finds.
 template <class FaceGraph>
 struct Q_helix_detection_result
@@ -83,6 +86,7 @@ struct Q_helix_detection_result
   std::size_t rejected_pitch_above_turn = 0; ///< |pitch| > tau (the orthogonal helices)
   std::size_t rejected_containing_smaller_pitch = 0; ///< contain a q-helix of smaller |pitch|
   std::size_t number_of_dual_lines = 0;      ///< undirected dual lines
+  /// undirected dual lines that are closed (quad loops)
   std::size_t number_of_closed_dual_lines = 0;
 
   /// minimal helices per signed pitch
@@ -310,6 +314,7 @@ detect_q_helices_impl(const Dual_parametric_lines<FaceGraph>& lines, const Named
 
 } // namespace internal
 
+/// \ingroup PkgQuadMeshStructureHelicesRef
 /// Detects the minimal q-helices and the pitch-0 loops of an all-quad mesh whose dual lines
 /// are `lines` (see the header comment for the exact reading of the paper's definition).
 ///
@@ -335,6 +340,7 @@ detect_q_helices(const Dual_parametric_lines<FaceGraph>& lines,
   return internal::detect_q_helices_impl(lines, np, false);
 }
 
+/// \ingroup PkgQuadMeshStructureHelicesRef
 /// Traces the dual lines of `g` and detects its minimal q-helices and pitch-0 loops.
 /// Named parameters: as for the other overload.
 template <class FaceGraph, class NamedParameters = CGAL::parameters::Default_named_parameters>
@@ -345,6 +351,7 @@ detect_q_helices(const FaceGraph& g, const NamedParameters& np = CGAL::parameter
   return detect_q_helices(lines, np);
 }
 
+/// \ingroup PkgQuadMeshStructureHelicesRef
 /// Writes each helix as one polyline through the centroids of the faces it visits (the
 /// faces its dual halfedges leave, plus the face the last one enters when there is one),
 /// in CGAL's `.polylines.txt` format: one line `n x1 y1 z1 ... xn yn zn` per helix.

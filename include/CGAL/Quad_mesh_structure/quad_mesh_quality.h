@@ -19,6 +19,7 @@
 namespace CGAL {
 namespace Quad_mesh_structure {
 
+/// \ingroup PkgQuadMeshStructureSmoothingRef
 /// Scaled Jacobian of a polygon face: the minimum over its corners of
 /// ((e1 x e2) . n) / (|e1| |e2|), with e1, e2 the edges leaving the corner and n the face's
 /// Newell normal. 1 for a rectangle, 0 for a degenerate corner, negative for a fold.
@@ -54,13 +55,20 @@ double scaled_jacobian(typename boost::graph_traits<FaceGraph>::face_descriptor 
   return worst;
 }
 
+/// \ingroup PkgQuadMeshStructureSmoothingRef
 /// Minimum and mean scaled Jacobian over the faces of a mesh.
 struct Scaled_jacobian_statistics
 {
+  /// smallest scaled Jacobian of a face
   double minimum = 0, mean = 0;
   std::size_t inverted = 0; ///< faces with a negative scaled Jacobian
+  /// \var mean
+  /// mean scaled Jacobian of the faces
 };
 
+/// \ingroup PkgQuadMeshStructureSmoothingRef
+/// The scaled Jacobians (`scaled_jacobian()`) of all faces of `g`, with the points of its
+/// internal vertex point map; all zero for a mesh without faces.
 template <class FaceGraph>
 Scaled_jacobian_statistics scaled_jacobian_statistics(const FaceGraph& g)
 {
@@ -80,6 +88,7 @@ Scaled_jacobian_statistics scaled_jacobian_statistics(const FaceGraph& g)
   return s;
 }
 
+/// \ingroup PkgQuadMeshStructureSmoothingRef
 /// Length of the bounding-box diagonal of a mesh.
 template <class FaceGraph>
 double bounding_box_diagonal(const FaceGraph& g)
@@ -89,6 +98,7 @@ double bounding_box_diagonal(const FaceGraph& g)
   return std::sqrt(dx * dx + dy * dy + dz * dz);
 }
 
+/// \ingroup PkgQuadMeshStructureSmoothingRef
 /// Symmetric Hausdorff distance between two polygon meshes, divided by the bounding-box
 /// diagonal of `a`: both are triangulated (copies) and compared with CGAL's
 /// `approximate_symmetric_Hausdorff_distance()` (sampling with a fixed seed, so the result is

@@ -28,13 +28,16 @@
 namespace CGAL {
 namespace Quad_mesh_structure {
 
+/// \ingroup PkgQuadMeshStructureOptimizerRef
 /// One way to remove a helix: the correction column and the GP-operator that closes it.
 template <class FaceGraph>
 struct Helix_correction
 {
+  /// a halfedge of the mesh, i.e. a dual halfedge
   typedef typename boost::graph_traits<FaceGraph>::halfedge_descriptor halfedge_descriptor;
   std::vector<halfedge_descriptor> column; ///< dual halfedges of D, in walking order
   bool closed_column = false;              ///< D closed on itself: a pure shift ring
+  /// the shift applied along D (`Atomic_operation::shift_left` or `shift_right`)
   Atomic_operation shift = Atomic_operation::shift_right;
   GP_operator<FaceGraph> gp_operator;      ///< D extended to a GP-operator
 };
@@ -125,6 +128,7 @@ void seeded_shuffle(std::vector<T>& v, std::uint32_t seed)
 
 } // namespace internal
 
+/// \ingroup PkgQuadMeshStructureOptimizerRef
 /// Computes the ways to remove `helix` with GP-operators found by `finder` on the current
 /// mesh: for up to `maximum_number_of_columns` columns through faces of its first winding
 /// (in a seeded order), kept inside `region` (flags over face indices: the faces of the
@@ -203,15 +207,19 @@ q_helix_corrections(GP_operator_finder<FaceGraph, VertexPointMap>& finder, const
   return out;
 }
 
+/// \ingroup PkgQuadMeshStructureOptimizerRef
 /// Result of `remove_q_helix()`.
 struct Helix_removal_result
 {
   bool removed = false;             ///< a GP-operator was applied
   std::size_t candidates = 0;       ///< GP-operators found for the columns tried
   std::size_t removed_faces = 0;    ///< faces the applied operator removed
+  /// the status of the last execution tried: `success` if `removed`; also `success` when no
+  /// operator was found (`candidates == 0`)
   GP_execution_status status = GP_execution_status::success;
 };
 
+/// \ingroup PkgQuadMeshStructureOptimizerRef
 /// Removes one unit of pitch of `helix` (detected on the current `pm`) with the GP-operator
 /// that removes the fewest faces among those found for up to eight correction columns and
 /// both shift directions (ties: first found, in the seeded column order). Strong guarantee:
