@@ -29,6 +29,7 @@
 namespace CGAL {
 namespace Quad_mesh_structure {
 
+/// \ingroup PkgQuadMeshStructureSmoothingRef
 /// The surface and feature lines that smoothing projects onto: a triangulated copy of the
 /// reference mesh in an AABB tree, and its feature edges (and boundary edges) as segments
 /// in a second AABB tree. Build it once from the input and reuse it across smoothing calls.
@@ -65,7 +66,10 @@ public:
     }
   }
 
+  /// The closest point to `p` on the (triangulated) reference surface.
   Point project_to_surface(const Point& p) const { return face_tree_->closest_point(p); }
+  /// The closest point to `p` on the feature and boundary edges of the reference, or on the
+  /// reference surface if it has none.
   Point project_to_features(const Point& p) const
   {
     return segment_tree_ ? segment_tree_->closest_point(p) : project_to_surface(p);
@@ -125,6 +129,7 @@ double worst_incident_jacobian(typename boost::graph_traits<FaceGraph>::vertex_d
 
 } // namespace internal
 
+/// \ingroup PkgQuadMeshStructureSmoothingRef
 /// Explicit tangential relaxation (the paper's smoothing, after [ZBX05] as in [DSSC08]):
 /// each free vertex moves half-way towards the mean of its neighbours, restricted to its
 /// tangent plane and projected onto the reference surface; vertices on a feature line (or the
@@ -195,6 +200,7 @@ void smooth_tangentially(PolygonMesh& pm, const Smoothing_reference<Point>& refe
   }
 }
 
+/// \ingroup PkgQuadMeshStructureSmoothingRef
 /// The global variant: one implicit smoothing step for all free vertices at once, solving
 /// (L + I) x = x0 with the uniform graph Laplacian L (feature-line vertices coupled to their
 /// line neighbours only, fixed vertices as boundary conditions) with Eigen's sparse LU
