@@ -226,6 +226,7 @@ struct Base_complex_layout
   std::size_t number_of_skipped_patches = 0; ///< patches that are not disks bounded by >= 3 corners
 };
 
+/// \ingroup PkgQuadMeshStructureBaseComplexRef
 /// Writes the base complex as its own coarse polygon soup: one polygon per patch, whose
 /// corners are the base-complex vertices met along the patch border (in the orientation of
 /// the input). Patches that are not topological disks with at least three corners (a

@@ -928,6 +928,7 @@ Mesh_check read_polygon_soup_checked(const std::string& data, const std::string&
 
 } // namespace internal
 
+/// \ingroup PkgQuadMeshStructureIORef
 /// Reads an all-quad mesh from an OFF (ASCII or binary), OBJ or PLY (ASCII or binary) file,
 /// by extension (case-insensitive), into `pm`, which is cleared first. On failure `pm` is
 /// left empty and the result says why in one line: the defect, and for a parse error the
@@ -1009,6 +1010,7 @@ Mesh_check read_quad_mesh(const std::string& filename, PolygonMesh& pm,
   return c;
 }
 
+/// \ingroup PkgQuadMeshStructureIORef
 /// Checks a mesh already in memory: valid halfedge structure, not empty, all faces quads.
 ///
 /// \tparam PolygonMesh a model of `FaceListGraph`
