@@ -117,6 +117,20 @@ void smoothing_neighbours(typename boost::graph_traits<FaceGraph>::vertex_descri
       out.push_back(source(h, g));
 }
 
+// The named parameters both smoothing variants read.
+template <class FaceGraph, class NamedParameters>
+auto smoothing_feature_map(const NamedParameters& np)
+{
+  return CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, Quad_mesh_structure::internal_np::edge_is_feature),
+    CGAL::Constant_property_map<typename boost::graph_traits<FaceGraph>::edge_descriptor, bool>(false));
+}
+template <class FaceGraph, class NamedParameters>
+auto smoothing_constrained_map(const NamedParameters& np)
+{
+  return CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_is_constrained),
+    CGAL::Constant_property_map<typename boost::graph_traits<FaceGraph>::vertex_descriptor, bool>(false));
+}
+
 template <class FaceGraph>
 double worst_incident_jacobian(typename boost::graph_traits<FaceGraph>::vertex_descriptor v, const FaceGraph& g)
 {
@@ -165,12 +179,9 @@ void smooth_tangentially(PolygonMesh& pm, const Smoothing_reference<Point>& refe
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   const unsigned int iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 5u);
-  auto efm = choose_parameter(get_parameter(np, internal_np::edge_is_feature),
-                              CGAL::Constant_property_map<typename GT::edge_descriptor, bool>(false));
-  auto vcm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
-                              CGAL::Constant_property_map<vertex_descriptor, bool>(false));
+  auto efm = internal::smoothing_feature_map<PolygonMesh>(np);
   auto vpm = get(CGAL::vertex_point, pm);
-  const auto roles = internal::smoothing_roles(pm, efm, vcm);
+  const auto roles = internal::smoothing_roles(pm, efm, internal::smoothing_constrained_map<PolygonMesh>(np));
   std::vector<vertex_descriptor> nbrs;
   for(unsigned int it = 0; it < iterations; ++it) {
     for(vertex_descriptor v : vertices(pm)) {
@@ -218,12 +229,9 @@ bool smooth_globally(PolygonMesh& pm, const Smoothing_reference<Point>& referenc
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   const unsigned int steps = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 1u);
-  auto efm = choose_parameter(get_parameter(np, internal_np::edge_is_feature),
-                              CGAL::Constant_property_map<typename GT::edge_descriptor, bool>(false));
-  auto vcm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
-                              CGAL::Constant_property_map<vertex_descriptor, bool>(false));
+  auto efm = internal::smoothing_feature_map<PolygonMesh>(np);
   auto vpm = get(CGAL::vertex_point, pm);
-  const auto roles = internal::smoothing_roles(pm, efm, vcm);
+  const auto roles = internal::smoothing_roles(pm, efm, internal::smoothing_constrained_map<PolygonMesh>(np));
   std::vector<long> unknown(num_vertices(pm), -1);
   std::vector<vertex_descriptor> free_vertices;
   for(vertex_descriptor v : vertices(pm))
