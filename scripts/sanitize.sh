@@ -31,7 +31,10 @@ echo "sanitize: built in $(( $(date +%s) - start )) s"
 exclude='^consumer_project$|_NOT_BUILT$'
 # Measured under ASan+UBSan (-O1): these two exhaustive GP-operator searches take > 90 s
 # each; every other test of test_gp_operators takes < 60 s.
-slow=${SANITIZE_SLOW_TESTS-'^GPSearch\.(EveryStartOnFandisk|RandomStartsOnFertility)$'}
+# The optimizer's whole-mesh runs (every shared mesh, fertility to the end, several seeds)
+# take minutes each under ASan; they run unsanitized in scripts/test.sh, and the sanitized
+# run keeps the optimizer's cubes, budget, strong-guarantee and determinism tests.
+slow=${SANITIZE_SLOW_TESTS-'^GPSearch\.(EveryStartOnFandisk|RandomStartsOnFertility)$|^(AllSharedMeshes|SharedAndGenerated)/Optimizer(OnSharedMesh|EveryOperator)\.|^OptimizerSharedMeshes\.(FertilityFullRun|DrillholeAlreadyOptimizedStaysWithin216Patches)$|^OptimizerFeatures\.'}
 [ -n "$slow" ] && exclude="$exclude|$slow"
 [ -n "${SANITIZE_CTEST_EXCLUDE:-}" ] && exclude="$exclude|$SANITIZE_CTEST_EXCLUDE"
 echo "sanitize: ctest -E '$exclude'"
