@@ -65,7 +65,7 @@ struct Base_complex_optimization_report
   /// (operations, faces, patches) of the input and after every round that applied operators
   /// (one, or several along a look-ahead path), up to the returned mesh
   struct Trajectory_point { std::size_t operations, faces, patches; };
-  /// the trajectory of the optimization, starting with the input
+  /// (operations, faces, patches) after every applied operator, starting with the input
   std::vector<Trajectory_point> trajectory;
   /// \var output
   /// the figures of the returned mesh
@@ -489,6 +489,7 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
         pm.collect_garbage();
         ++report.operations;
         patches = candidates[best_index].info.patches_after;
+        report.trajectory.push_back({report.operations, pm.number_of_faces(), patches});
         visitor.on_operator_applied(candidates[best_index].op, candidates[best_index].info);
       } else {
         // Stuck: look for lossless operators through worse states to a better one.
@@ -498,12 +499,18 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
         visited.insert(Optimizer::signature(patches, pm, detection));
         if(!optimizer.lookahead(pm, patches, best_patches, settings.lookahead_depth, visited, nodes, path, found))
           break;
-        internal::restore_in_place(pm, *found);
+        // Replay the path on pm: every operator was found on the garbage-collected state the
+        // one before it left, which the replay reproduces index for index.
         for(const auto& step : path) {
+          if(!execute_gp_operator(pm, step.op, gp_np))
+            throw std::logic_error("optimize_base_complex: a look-ahead operator did not replay");
+          pm.collect_garbage();
           ++report.operations;
+          patches = step.info.patches_after;
+          report.trajectory.push_back({report.operations, pm.number_of_faces(), patches});
           visitor.on_operator_applied(step.op, step.info);
         }
-        patches = path.back().info.patches_after;
+        (void)found;
       }
       timer.reset(); timer.start();
       if(smoothing > 0)
@@ -512,7 +519,6 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
                                 .number_of_iterations(smoothing)));
       timer.stop();
       report.seconds_smoothing += timer.time();
-      report.trajectory.push_back({report.operations, pm.number_of_faces(), patches});
       if(patches < best_patches) {
         best = pm;
         best_patches = patches;
@@ -548,6 +554,7 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
       put(user_features, e, features[e]);
   } catch(...) {
     internal::restore_in_place(pm, input_snapshot);
+    remove_own_maps();
     throw;
   }
   remove_own_maps();

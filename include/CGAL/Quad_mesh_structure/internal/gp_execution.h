@@ -354,10 +354,12 @@ private:
       return GP_execution_status::link_condition;
 
     // Keep the more constrained vertex where it is (boundary, feature, singular); merge two
-    // equal ones at the midpoint, which keeps edges away from zero length.
+    // free ones at the midpoint, which keeps edges away from zero length. Two equally
+    // constrained ones keep one position: a midpoint of two feature-line vertices would leave
+    // the (possibly bent) line.
     const int pk = pin(fk), pg = pin(fg);
     Point p;
-    if(pk == pg) {
+    if(pk == pg && pk == 0) {
       p = CGAL::midpoint(get(m_c.vpm, keep), get(m_c.vpm, gone));
     } else {
       if(pg > pk) std::swap(keep, gone);
