@@ -43,6 +43,7 @@ struct Base_complex_optimization_candidate
 /// \ingroup PkgQuadMeshStructureOptimizerRef
 /// A visitor with empty callbacks; derive from it and override (by name hiding) what you need.
 /// Every callback may throw to abort the optimization: the mesh is then restored exactly.
+/// \cgalModels{`BaseComplexOptimizationVisitor`}
 struct Base_complex_optimization_visitor_base
 {
   /// Called once per round with the detection result (`Q_helix_detection_result`).
