@@ -14,3 +14,9 @@ endforeach()
 # Small helper programs (tool_*.cpp), not benchmarks: no smoke test.
 add_executable(tool_make_cubes ${CMAKE_CURRENT_SOURCE_DIR}/tool_make_cubes.cpp)
 target_link_libraries(tool_make_cubes PRIVATE CGAL::Quad_mesh_structure)
+
+# The soak test of issue 8 (100,000 random GP-operators with invariant checks): not in `all`
+# and not in CI; `cmake --build build --target soak_gp_operators && build/bin/soak_gp_operators`.
+add_executable(soak_gp_operators EXCLUDE_FROM_ALL soak_gp_operators.cpp)
+target_link_libraries(soak_gp_operators PRIVATE CGAL::Quad_mesh_structure benchmark::benchmark)
+target_compile_definitions(soak_gp_operators PRIVATE QMS_SHARED_MESHES_DIR="${QMS_SHARED_MESHES_DIR}")
