@@ -580,6 +580,32 @@ INSTANTIATE_TEST_SUITE_P(BandShifts, OptimizerShiftedCube, ::testing::Values(1L,
 // Feature edges
 // ---------------------------------------------------------------------------------------
 
+// The feature edges of `m` as segments, and how far the ends of the feature edges of `m` lie
+// from such segments (of the input): a feature edge is never shifted, so 0 up to rounding.
+template <class Map>
+std::vector<K::Segment_3> feature_segments(const Mesh& m, const Map& efm)
+{
+  std::vector<K::Segment_3> lines;
+  for(auto e : m.edges())
+    if(efm[e]) lines.emplace_back(m.point(source(halfedge(e, m), m)), m.point(target(halfedge(e, m), m)));
+  return lines;
+}
+
+template <class Map>
+double worst_feature_drift(const Mesh& m, const Map& efm, const std::vector<K::Segment_3>& lines)
+{
+  double worst = 0;
+  for(auto e : m.edges()) {
+    if(!efm[e]) continue;
+    for(auto p : {m.point(source(halfedge(e, m), m)), m.point(target(halfedge(e, m), m))}) {
+      double best = (std::numeric_limits<double>::max)();
+      for(const auto& s : lines) best = (std::min)(best, CGAL::squared_distance(p, s));
+      worst = (std::max)(worst, std::sqrt(best));
+    }
+  }
+  return worst;
+}
+
 TEST(OptimizerFeatures, FandiskFeaturesStayOnTheirLines)
 {
   Mesh m;
@@ -589,9 +615,7 @@ TEST(OptimizerFeatures, FandiskFeaturesStayOnTheirLines)
   const auto np_features = QMS::parameters::edge_is_feature_map(efm);
   const QMS::Quad_mesh_statistics in = QMS::compute_quad_mesh_statistics(m, np_features);
   ASSERT_GT(in.base_complex_with_features.number_of_feature_edges, 0u);
-  std::vector<K::Segment_3> input_lines;
-  for(auto e : m.edges())
-    if(efm[e]) input_lines.emplace_back(m.point(source(halfedge(e, m), m)), m.point(target(halfedge(e, m), m)));
+  const std::vector<K::Segment_3> input_lines = feature_segments(m, efm);
   const auto singular = QMS::singular_valences(m);
   double diag = QMS::bounding_box_diagonal(m);
 
@@ -613,15 +637,7 @@ TEST(OptimizerFeatures, FandiskFeaturesStayOnTheirLines)
   EXPECT_EQ(r.input.base_complex_with_features.number_of_patches, in.base_complex_with_features.number_of_patches);
   // A feature edge is never shifted: both ends of every feature edge of the result lie on a
   // feature line of the input.
-  double worst = 0;
-  for(auto e : m.edges()) {
-    if(!efm[e]) continue;
-    for(auto p : {m.point(source(halfedge(e, m), m)), m.point(target(halfedge(e, m), m))}) {
-      double best = (std::numeric_limits<double>::max)();
-      for(const auto& s : input_lines) best = (std::min)(best, CGAL::squared_distance(p, s));
-      worst = (std::max)(worst, std::sqrt(best));
-    }
-  }
+  const double worst = worst_feature_drift(m, efm, input_lines);
   EXPECT_LE(worst, 1e-6 * diag) << "a feature edge left the input's feature lines";
   std::cout << "  fandisk with features: " << in.faces << " -> " << out.faces << " faces, patches "
             << in.base_complex.number_of_patches << " -> " << out.base_complex.number_of_patches
@@ -643,9 +659,7 @@ TEST(OptimizerFeatures, FertilityWithFeaturesKeepsThem)
   CGAL::Polygon_mesh_processing::detect_sharp_edges(m, 60, efm);
   const auto np_features = QMS::parameters::edge_is_feature_map(efm);
   const QMS::Quad_mesh_statistics in = QMS::compute_quad_mesh_statistics(m, np_features);
-  std::vector<K::Segment_3> input_lines;
-  for(auto e : m.edges())
-    if(efm[e]) input_lines.emplace_back(m.point(source(halfedge(e, m), m)), m.point(target(halfedge(e, m), m)));
+  const std::vector<K::Segment_3> input_lines = feature_segments(m, efm);
   const Invariants before(m);
   {
     // The same without smoothing: tells the GP-operators' drift from the smoothing's.
@@ -674,15 +688,7 @@ TEST(OptimizerFeatures, FertilityWithFeaturesKeepsThem)
   EXPECT_LE(out.base_complex_with_features.number_of_patches, in.base_complex_with_features.number_of_patches);
   EXPECT_LE(out.base_complex_with_features.number_of_feature_edges_off_separatrices,
             in.base_complex_with_features.number_of_feature_edges_off_separatrices);
-  double worst = 0;
-  for(auto e : m.edges()) {
-    if(!efm[e]) continue;
-    for(auto p : {m.point(source(halfedge(e, m), m)), m.point(target(halfedge(e, m), m))}) {
-      double best = (std::numeric_limits<double>::max)();
-      for(const auto& s : input_lines) best = (std::min)(best, CGAL::squared_distance(p, s));
-      worst = (std::max)(worst, std::sqrt(best));
-    }
-  }
+  const double worst = worst_feature_drift(m, efm, input_lines);
   std::size_t drifted_vertices = 0, drifted_corners = 0;
   for(auto v : m.vertices()) {
     std::size_t incident = 0;
