@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <unistd.h>
 
 namespace QMS = CGAL::Quad_mesh_structure;
 using qms_test::Mesh;
@@ -39,7 +40,8 @@ std::size_t layout_polygons(Mesh& m, std::size_t* skipped = nullptr)
 
 std::filesystem::path temp_dir()
 {
-  auto d = std::filesystem::temp_directory_path() / "qms_test_analysis";
+  // One folder per process: ctest -j runs the tests of this binary in parallel processes.
+  auto d = std::filesystem::temp_directory_path() / ("qms_test_analysis_" + std::to_string(::getpid()));
   std::filesystem::create_directories(d);
   return d;
 }
