@@ -336,6 +336,26 @@ TEST(OptimizerSharedMeshes, FertilityFullRun)
   std::cout << std::endl;
 }
 
+// Issue 5's target: the paper reaches 2387 quads / 526 patches on FERTILITY. With at least
+// as many quads kept, we must end with at most as many patches and the same singularities.
+TEST(OptimizerSharedMeshes, FertilityBeatsThePapersPointOnBothAxes)
+{
+  Mesh m;
+  ASSERT_TRUE(qms_test::read_shared_mesh("fertility_3357q.off", m));
+  const auto valences = QMS::singular_valences(m);
+  Recording_visitor v;
+  const Invariants before(m);
+  v.invariants = &before;
+  const Report r = run_and_check(m, "fertility (>= 2387 quads)", v,
+                                 QMS::parameters::minimum_number_of_faces(std::size_t(2387), CGAL::parameters::random_seed(0)));
+  EXPECT_GE(r.output.faces, 2387u);
+  EXPECT_LE(r.output.base_complex.number_of_patches, 526u);
+  EXPECT_EQ(r.output.singular_vertices, 48u);
+  EXPECT_EQ(QMS::singular_valences(m), valences);
+  std::cout << "  FERTILITY >= 2387 quads: " << r.output.faces << " quads / "
+            << r.output.base_complex.number_of_patches << " patches (paper: 2387 / 526)" << std::endl;
+}
+
 TEST(OptimizerSharedMeshes, DrillholeAlreadyOptimizedStaysWithin216Patches)
 {
   Mesh m;

@@ -230,6 +230,12 @@ public:
     return iterate(prefix, prefix.size());
   }
 
+  /// Whether a search that finds no way on also excludes every graph vertex it reached
+  /// before backtracking (default `true`). They cannot reach the goal in the same filtered
+  /// graph; backtracking frees the face of the step it gives up, so this may, rarely, miss
+  /// a cycle, and it saves repeating an exhaustive search at every backtrack.
+  void set_prune_dead_ends(bool b) { m_prune_dead_ends = b; }
+
   /// Status and number of breadth-first searches of the last `find()` / `close()`.
   GP_search_status last_status() const { return m_status; }
   /// Number of breadth-first searches of the last `find()` / `close()`.
@@ -348,6 +354,10 @@ private:
       if(!m_search->bgl_shortest_path(prefix.back(), prefix.front(), path)) {
         if(prefix.size() > mandatory) { // backtrack: this vertex leads nowhere
           m_search->forbid(prefix.back());
+          // Nor does anything the failed search reached: without this, every backtrack
+          // repeats an exhaustive search. (Approximate: the popped step frees one face.)
+          if(m_prune_dead_ends)
+            for(std::size_t v : m_search->last_reached()) m_search->forbid(v);
           prefix.pop_back();
           ++m_stats.backtracks;
           continue;
@@ -395,6 +405,7 @@ private:
   GP_search_status m_status = GP_search_status::found;
   std::size_t m_searches = 0, m_rejected_trials = 0;
   GP_search_statistics m_stats;
+  bool m_prune_dead_ends = true;
   std::vector<std::pair<halfedge_descriptor, halfedge_descriptor> > m_glued;
 };
 

@@ -19,7 +19,9 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
 #include <memory>
+#include <queue>
 #include <set>
 #include <type_traits>
 #include <limits>
@@ -126,6 +128,7 @@ public:
   typedef CGAL::Surface_mesh<Point> Mesh;
   typedef typename Mesh::Edge_index Edge_index;
   typedef typename Mesh::Vertex_index Vertex_index;
+  typedef typename Mesh::Halfedge_index Halfedge_index;
 
   struct Evaluated
   {
@@ -138,14 +141,19 @@ public:
   struct Settings
   {
     bool allow_merges = false;
-    double face_weight = 2.;
+    double face_weight = 0.;
     std::uint32_t seed = 0;
     std::size_t columns_per_helix = 6;
     std::size_t improving_helices_per_round = 10; // helices with an improving correction to compare
     std::size_t helices_per_round = 80;          // helices tried at most per round (cost bound)
     std::size_t lookahead_depth = 4;
     std::size_t lookahead_nodes = 40;
-    double collapse_cost = 0; // see GP_operator_finder::set_collapse_cost()
+    // Every column is closed twice: preferring fewer collapses (cost 2, see
+    // GP_operator_finder::set_collapse_cost()) and by the paper's shortest cycle (cost 0).
+    // Measured on fertility: the union reaches 2397 quads / 485 patches at >= 2387 quads,
+    // cost 2 alone 2408 / 525, cost 0 alone (without the pool) 2396 / 679.
+    double collapse_cost = 2;
+    double second_collapse_cost = 0; // < 0: no second search
     std::size_t minimum_faces = 0;
   };
 
@@ -160,6 +168,81 @@ public:
              CGAL::parameters::vertex_is_constrained_map(constrained(m))));
   }
 
+  typedef Q_helix<Mesh> Helix;
+  typedef Dual_parametric_lines<Mesh> Lines;
+
+  // Helices by decreasing winding number, then length: the paper removes the most wound first.
+  static void sort_helices(std::vector<Helix>& helices)
+  {
+    std::stable_sort(helices.begin(), helices.end(), [](const auto& a, const auto& b) {
+      if(a.winding_number != b.winding_number) return a.winding_number > b.winding_number;
+      return a.length > b.length;
+    });
+  }
+
+  // The halfedges no shift may touch in any correction: the sides of pitch-0 loops.
+  static std::vector<char> loop_protection(const Mesh& m, const Q_helix_detection_result<Mesh>& d)
+  {
+    std::vector<char> marks(num_halfedges(m), 0);
+    for(const auto& loop : d.pitch_zero_loops)
+      internal::mark_side_halfedges(loop, m, marks);
+    return marks;
+  }
+
+  // The GP-operators that remove one unit of pitch of `helix`: its correction columns
+  // inside its bundle (the lines of all helices with this |pitch| and turn length), closed
+  // by `finder`, with pitch-0 loops and the helices of two or more windings outside the
+  // bundle protected.
+  std::vector<Helix_correction<Mesh> > corrections(GP_operator_finder<Mesh>& finder, const Mesh& m, const Lines& lines,
+                                                   const std::vector<Helix>& helices, const Helix& helix,
+                                                   const std::vector<char>& protected_loops, std::uint32_t seed)
+  {
+    std::vector<char> region(num_faces(m), 0);
+    for(const auto& other : helices)
+      if(std::abs(other.pitch) == std::abs(helix.pitch) && other.turn_length == helix.turn_length)
+        for(auto h : lines.line(other.line).halfedges)
+          region[m.face(h)] = 1;
+    std::vector<char> protect = protected_loops;
+    for(const auto& other : helices)
+      if(other.winding_number >= 2. && &other != &helix)
+        internal::mark_side_halfedges(other, m, protect, &region);
+    CGAL::Real_timer timer;
+    timer.start();
+    auto out = q_helix_corrections(finder, m, helix, region, protect, settings_.columns_per_helix, seed);
+    timer.stop();
+    report_.seconds_search += timer.time();
+    if(out.empty())
+      ++report_.helices_without_operator;
+    return out;
+  }
+
+  // Trial-executes `e.op` on a copy of `m` (`patches` patches) and fills in its figures and
+  // score; false if it does not execute. With `keep_child` the copy is kept in `e.child`.
+  bool evaluate(const Mesh& m, std::size_t patches, Evaluated& e, bool keep_child)
+  {
+    CGAL::Real_timer timer;
+    timer.start();
+    auto trial = std::make_shared<Mesh>(m);
+    const GP_execution_result r = execute_gp_operator(*trial, e.op, gp_parameters(*trial));
+    ++report_.candidates_evaluated;
+    if(r) {
+      e.info.patches_before = patches;
+      e.info.faces_before = m.number_of_faces();
+      e.info.patches_after = count_patches(*trial);
+      e.info.removed_faces = r.removed_faces;
+      // Efficiency: patches gained per quad lost (+1, so lossless gains rank by size).
+      e.score = e.info.patches_after < patches
+                  ? double(patches - e.info.patches_after) / (1. + double(r.removed_faces)) : 0.;
+      if(keep_child) {
+        trial->collect_garbage();
+        e.child = trial;
+      }
+    }
+    timer.stop();
+    report_.seconds_evaluation += timer.time();
+    return bool(r);
+  }
+
   // Evaluates the corrections of the helices of `m` (in order of decreasing winding number).
   // Normal mode: stops once `improving_helices_per_round` helices have a correction that
   // improves the score. Lossless mode: only corrections removing no face, children kept.
@@ -168,21 +251,15 @@ public:
   {
     CGAL::Real_timer timer;
     timer.start();
-    const Dual_parametric_lines<Mesh> lines(m);
+    const Lines lines(m);
     Q_helix_detection_result<Mesh> detection = detect_q_helices(lines);
     timer.stop();
     report_.seconds_detection += timer.time();
     auto& helices = detection.helices;
-    std::stable_sort(helices.begin(), helices.end(), [](const auto& a, const auto& b) {
-      if(a.winding_number != b.winding_number) return a.winding_number > b.winding_number;
-      return a.length > b.length;
-    });
+    sort_helices(helices);
     if(!lossless)
       visitor_.on_helices_detected(detection);
-    // Shifts beside pitch-0 loops are never allowed.
-    std::vector<char> protected_loops(num_halfedges(m), 0);
-    for(const auto& loop : detection.pitch_zero_loops)
-      internal::mark_side_halfedges(loop, m, protected_loops);
+    const std::vector<char> protected_loops = loop_protection(m, detection);
 
     std::vector<Evaluated> out;
     std::size_t improving_helices = 0;
@@ -194,60 +271,23 @@ public:
         break;
       if(!lossless)
         visitor_.on_helix_selected(helix);
-      // The bundle: the lines of all helices with this |pitch| and turn length.
-      std::vector<char> region(num_faces(m), 0);
-      for(const auto& other : helices)
-        if(std::abs(other.pitch) == std::abs(helix.pitch) && other.turn_length == helix.turn_length)
-          for(auto h : lines.line(other.line).halfedges)
-            region[m.face(h)] = 1;
-      // Helices with two or more windings outside the bundle keep their pitch.
-      std::vector<char> protect = protected_loops;
-      for(const auto& other : helices)
-        if(other.winding_number >= 2. && &other != &helix)
-          internal::mark_side_halfedges(other, m, protect, &region);
-
-      timer.reset(); timer.start();
-      auto corrections = q_helix_corrections(finder, m, helix, region, protect, settings_.columns_per_helix, round_seed);
-      timer.stop();
-      report_.seconds_search += timer.time();
-      if(corrections.empty()) {
-        ++report_.helices_without_operator;
-        continue;
-      }
-      timer.reset(); timer.start();
+      auto found = corrections(finder, m, lines, helices, helix, protected_loops, round_seed);
       bool improving = false;
-      for(auto& c : corrections) {
+      for(auto& c : found) {
         if(lossless && c.gp_operator.predicted_removed_faces != 0)
           continue;
         if(m.number_of_faces() < settings_.minimum_faces + c.gp_operator.predicted_removed_faces)
-          continue;
-        auto trial = std::make_shared<Mesh>(m);
-        const GP_execution_result r = execute_gp_operator(*trial, c.gp_operator, gp_parameters(*trial));
-        ++report_.candidates_evaluated;
-        if(!r)
           continue;
         Evaluated e;
         e.op = std::move(c.gp_operator);
         e.info.helix_pitch = helix.pitch;
         e.info.helix_winding_number = helix.winding_number;
-        e.info.patches_before = patches;
-        e.info.faces_before = m.number_of_faces();
         e.info.closed_column = c.closed_column;
-        e.info.patches_after = count_patches(*trial);
-        e.info.removed_faces = r.removed_faces;
-        // Efficiency: patches gained per quad lost (+1, so lossless gains rank by size).
-        e.score = e.info.patches_after < patches
-                    ? double(patches - e.info.patches_after) / (1. + double(r.removed_faces)) : 0.;
-        if(is_improving(e))
-          improving = true;
-        if(lossless) {
-          trial->collect_garbage();
-          e.child = trial;
-        }
+        if(!evaluate(m, patches, e, lossless))
+          continue;
+        improving = improving || is_improving(e);
         out.push_back(std::move(e));
       }
-      timer.stop();
-      report_.seconds_evaluation += timer.time();
       if(improving && !lossless && ++improving_helices >= settings_.improving_helices_per_round)
         break;
     }
@@ -255,6 +295,189 @@ public:
       *detection_out = std::move(detection);
     return out;
   }
+
+  // --- The candidate pool -------------------------------------------------------------
+  // Section 3 evaluates the helices afresh in every round. An operator changes the mesh only
+  // along its path, so the corrections found for a helix it leaves untouched stay GP-operators:
+  // the pool keeps them across rounds and searches only the helices that are new. Scores
+  // (patches gained per quad) are refreshed lazily: the best cached score is re-evaluated on
+  // the current mesh until the best one is current.
+  struct Pooled
+  {
+    Evaluated e;
+    std::size_t helix = 0;                                        // index into records_
+    std::size_t evaluated_at = (std::numeric_limits<std::size_t>::max)(); // operation count
+    bool alive = true;
+  };
+  struct Helix_record
+  {
+    std::vector<Halfedge_index> halfedges; // the helix's dual halfedges, remapped on garbage collection
+    bool alive = true;
+    std::size_t current = 0;               // its index in this round's helices
+  };
+
+  static std::vector<std::size_t> helix_key(const std::vector<Halfedge_index>& hs)
+  {
+    std::vector<std::size_t> key;
+    key.reserve(hs.size());
+    for(auto h : hs) key.push_back(std::size_t(h));
+    std::sort(key.begin(), key.end());
+    return key;
+  }
+
+  // Whether `op` shifts a halfedge flagged in `protect` (what the search forbids).
+  static bool shifts_protected(const GP_operator<Mesh>& op, const std::vector<char>& protect)
+  {
+    for(const auto& s : op.steps)
+      if(s.operation != Atomic_operation::collapse && protect[std::size_t(s.halfedge)])
+        return true;
+    return false;
+  }
+
+  // One round of the pooled greedy on `m` (`patches` patches, `operations` applied so far):
+  // returns the pool index of the operator to apply, or `npos` when no candidate improves.
+  std::size_t pooled_round(Mesh& m, std::size_t patches, std::size_t operations, std::uint32_t seed,
+                           Q_helix_detection_result<Mesh>& detection)
+  {
+    const std::size_t npos = (std::numeric_limits<std::size_t>::max)();
+    CGAL::Real_timer timer;
+    timer.start();
+    const Lines lines(m);
+    detection = detect_q_helices(lines);
+    timer.stop();
+    report_.seconds_detection += timer.time();
+    auto& helices = detection.helices;
+    sort_helices(helices);
+    visitor_.on_helices_detected(detection);
+    const std::vector<char> protected_loops = loop_protection(m, detection);
+
+    // Match this round's helices with the known ones; search the new ones.
+    std::map<std::vector<std::size_t>, std::size_t> known;
+    for(std::size_t r = 0; r < records_.size(); ++r)
+      if(records_[r].alive) { known.emplace(helix_key(records_[r].halfedges), r); records_[r].alive = false; }
+    std::unique_ptr<GP_operator_finder<Mesh> > finder;
+    for(std::size_t i = 0; i < helices.size(); ++i) {
+      const Helix& helix = helices[i];
+      auto it = known.find(helix_key(helix.dual_halfedges));
+      if(it != known.end()) {
+        records_[it->second].alive = true;
+        records_[it->second].current = i;
+        continue;
+      }
+      const std::size_t r = records_.size();
+      records_.push_back(Helix_record{helix.dual_halfedges, true, i});
+      visitor_.on_helix_selected(helix);
+      if(!finder) {
+        finder.reset(new GP_operator_finder<Mesh>(m, gp_parameters(m)));
+        finder->set_collapse_cost(settings_.collapse_cost);
+      }
+      auto found = corrections(*finder, m, lines, helices, helix, protected_loops, seed + std::uint32_t(r));
+      if(settings_.second_collapse_cost >= 0) {
+        finder->set_collapse_cost(settings_.second_collapse_cost);
+        for(auto& c : corrections(*finder, m, lines, helices, helix, protected_loops, seed + std::uint32_t(r)))
+          found.push_back(std::move(c));
+        finder->set_collapse_cost(settings_.collapse_cost);
+      }
+      for(auto& c : found) {
+        Pooled p;
+        p.e.op = std::move(c.gp_operator);
+        p.e.info.helix_pitch = helix.pitch;
+        p.e.info.helix_winding_number = helix.winding_number;
+        p.e.info.closed_column = c.closed_column;
+        p.helix = r;
+        pool_.push_back(std::move(p));
+      }
+    }
+    std::vector<Pooled> kept;
+    for(auto& p : pool_)
+      if(p.alive && records_[p.helix].alive) kept.push_back(std::move(p));
+    pool_.swap(kept);
+
+    // Lazy selection. Protections are those of the current helices.
+    std::vector<std::vector<char> > protection(helices.size());
+    auto refresh = [&](Pooled& p) {
+      const std::size_t hi = records_[p.helix].current;
+      if(protection[hi].empty()) {
+        std::vector<char> region(num_faces(m), 0);
+        for(const auto& other : helices)
+          if(std::abs(other.pitch) == std::abs(helices[hi].pitch) && other.turn_length == helices[hi].turn_length)
+            for(auto h : lines.line(other.line).halfedges)
+              region[m.face(h)] = 1;
+        protection[hi] = protected_loops;
+        for(const auto& other : helices)
+          if(other.winding_number >= 2. && &other != &helices[hi])
+            internal::mark_side_halfedges(other, m, protection[hi], &region);
+      }
+      p.evaluated_at = operations;
+      p.alive = !shifts_protected(p.e.op, protection[hi]) &&
+                m.number_of_faces() >= settings_.minimum_faces + p.e.op.predicted_removed_faces &&
+                evaluate(m, patches, p.e, false);
+    };
+    typedef std::pair<double, std::size_t> Key; // (score, -index as tie-break through greater index last)
+    auto key = [&](std::size_t i) {
+      const Pooled& p = pool_[i];
+      return Key(p.evaluated_at == npos ? std::numeric_limits<double>::infinity() : p.e.score, pool_.size() - i);
+    };
+    std::priority_queue<Key> heap;
+    for(std::size_t i = 0; i < pool_.size(); ++i) heap.push(key(i));
+    std::size_t chosen = npos;
+    std::vector<std::size_t> evaluated;
+    while(!heap.empty()) {
+      const std::size_t i = pool_.size() - heap.top().second;
+      heap.pop();
+      Pooled& p = pool_[i];
+      if(!p.alive) continue;
+      if(p.evaluated_at != operations) {
+        refresh(p);
+        if(p.alive) { evaluated.push_back(i); heap.push(key(i)); }
+        continue;
+      }
+      if(is_improving(p.e)) chosen = i;
+      break;
+    }
+    if(chosen == npos) {
+      // Nothing current improves: refresh what is stale before giving up.
+      for(std::size_t i = 0; i < pool_.size(); ++i)
+        if(pool_[i].alive && pool_[i].evaluated_at != operations) { refresh(pool_[i]); if(pool_[i].alive) evaluated.push_back(i); }
+      for(std::size_t i = 0; i < pool_.size(); ++i)
+        if(pool_[i].alive && is_improving(pool_[i].e) && (chosen == npos || pool_[i].e.score > pool_[chosen].e.score))
+          chosen = i;
+    }
+    for(std::size_t i : evaluated)
+      if(i != chosen && pool_[i].alive)
+        visitor_.on_operator_rejected(pool_[i].e.op, pool_[i].e.info);
+    return chosen;
+  }
+
+  Pooled& pooled(std::size_t i) { return pool_[i]; }
+
+  // Applies pool entry `i` to `m` and collects the garbage, keeping the pool's halfedges
+  // valid: entries that used a removed halfedge are dropped, the others renumbered.
+  GP_execution_result apply_pooled(Mesh& m, std::size_t i)
+  {
+    const GP_execution_result r = execute_gp_operator(m, pool_[i].e.op, gp_parameters(m));
+    if(!r) return r;
+    pool_[i].alive = false;
+    for(auto& p : pool_)
+      for(const auto& s : p.e.op.steps)
+        if(m.is_removed(s.halfedge)) { p.alive = false; break; }
+    for(auto& rec : records_)
+      for(auto h : rec.halfedges)
+        if(m.is_removed(h)) { rec.alive = false; break; }
+    auto remap = [&](const auto&, const auto& hmap, const auto&) {
+      for(auto& p : pool_)
+        if(p.alive)
+          for(auto& s : p.e.op.steps) s.halfedge = hmap[s.halfedge];
+      for(auto& rec : records_)
+        if(rec.alive)
+          for(auto& h : rec.halfedges) h = hmap[h];
+    };
+    m.collect_garbage(remap);
+    return r;
+  }
+
+  // Forgets the pool (the mesh was changed outside apply_pooled()).
+  void clear_pool() { pool_.clear(); records_.clear(); }
 
   // An operator worth applying: fewer patches, and more than `face_weight` patches gained
   // per quad removed.
@@ -319,24 +542,30 @@ private:
   Settings settings_;
   Visitor& visitor_;
   Base_complex_optimization_report& report_;
+  std::vector<Pooled> pool_;
+  std::vector<Helix_record> records_;
 };
 
 } // namespace internal
 
 /// \ingroup PkgQuadMeshStructureOptimizerRef
 /// Optimizes the base complex of the all-quad mesh `pm` without changing its singularities
-/// (Section 3 of the paper, with trial evaluation). Each round detects the minimal q-helices
-/// and, for the helices in order of decreasing winding number, computes their GP-operator
+/// (Section 3 of the paper, with trial evaluation). Each round detects the minimal
+/// q-helices and, for every helix not seen in an earlier round, computes its GP-operator
 /// corrections (`q_helix_corrections()`: columns across the helix bundle, both shift
-/// directions), trial-executes each on a copy and counts the base-complex patches it leaves.
-/// Of the corrections of the first ten helices that have an improving one, the operator with
-/// the most patches gained per quad removed is applied (an operator improves if it gains more
-/// than `face_loss_weight` patches per removed quad). Pitch-0 quad loops are protected (no
-/// shift of an edge beside them), as are helices with at least two windings outside the
-/// bundle being repaired. When no operator improves, a bounded depth-first look-ahead over
-/// lossless operators (shift rings, worse states allowed) searches for a better state — the
-/// cubes with a shifted band need it. After every operator the mesh is relaxed tangentially
-/// (projected onto the input surface). The mesh with the fewest patches seen is returned.
+/// directions, each column closed twice: by the cheapest cycle with collapse steps costing 3
+/// and by the paper's shortest cycle). Pitch-0 quad loops are protected (no shift of an edge
+/// beside them), as are helices with at least two windings outside the bundle being
+/// repaired. The corrections of all helices form a pool kept across rounds (an operator
+/// changes the mesh only along its path; operators that lost an edge are dropped). Each
+/// candidate is trial-executed and its base-complex patches counted; the pool is ranked by
+/// patches gained per quad removed (plus one) and re-evaluated lazily on the current mesh
+/// until the best candidate is current. It is applied if it improves (gains more than
+/// `face_loss_weight` patches per removed quad). When nothing improves, a bounded
+/// depth-first look-ahead over lossless operators (shift rings, worse states allowed)
+/// searches for a better state: the cubes with a shifted band need it. After every
+/// operator the mesh is relaxed tangentially (projected onto the input surface). The mesh
+/// with the fewest patches seen is returned.
 ///
 /// The returned mesh is a valid all-quad `Surface_mesh` with the same Euler characteristic
 /// and the same singular vertices (valences) as the input; its garbage is collected (indices
@@ -463,34 +692,33 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
 
     for(;;) {
       Q_helix_detection_result<Mesh> detection;
-      std::vector<typename Optimizer::Evaluated> candidates =
-        optimizer.expand(pm, patches, false, seed + std::uint32_t(report.rounds), &detection);
+      if(report.operations >= max_ops) {
+        // Detection only, for the report.
+        detection = detect_q_helices(pm);
+        visitor.on_helices_detected(detection);
+        if(report.rounds == 0)
+          report.input_q_helices = detection.helices.size();
+        report.output_q_helices = detection.helices.size();
+        ++report.rounds;
+        report.reached_maximum_number_of_operations = !detection.helices.empty();
+        break;
+      }
+      const std::size_t chosen = optimizer.pooled_round(pm, patches, report.operations,
+                                                        seed, detection);
       if(report.rounds == 0)
         report.input_q_helices = detection.helices.size();
       report.output_q_helices = detection.helices.size();
       ++report.rounds;
-      if(report.operations >= max_ops) {
-        report.reached_maximum_number_of_operations = !detection.helices.empty();
-        break;
-      }
-      std::size_t best_index = candidates.size();
-      for(std::size_t i = 0; i < candidates.size(); ++i) {
-        const auto& c = candidates[i];
-        if(optimizer.is_improving(c) && (best_index == candidates.size() || c.score > candidates[best_index].score))
-          best_index = i;
-      }
-      for(std::size_t i = 0; i < candidates.size(); ++i)
-        if(i != best_index)
-          visitor.on_operator_rejected(candidates[i].op, candidates[i].info);
-      if(best_index < candidates.size()) {
-        const GP_execution_result r = execute_gp_operator(pm, candidates[best_index].op, gp_np);
+      if(chosen != (std::numeric_limits<std::size_t>::max)()) {
+        const auto info = optimizer.pooled(chosen).e.info;
+        const auto op = optimizer.pooled(chosen).e.op;
+        const GP_execution_result r = optimizer.apply_pooled(pm, chosen);
         if(!r)
           break; // cannot differ from the trial; kept as a guard
-        pm.collect_garbage();
         ++report.operations;
-        patches = candidates[best_index].info.patches_after;
+        patches = info.patches_after;
         report.trajectory.push_back({report.operations, pm.number_of_faces(), patches});
-        visitor.on_operator_applied(candidates[best_index].op, candidates[best_index].info);
+        visitor.on_operator_applied(op, info);
       } else {
         // Stuck: look for lossless operators through worse states to a better one.
         std::vector<typename Optimizer::Evaluated> path;
@@ -510,6 +738,7 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
           report.trajectory.push_back({report.operations, pm.number_of_faces(), patches});
           visitor.on_operator_applied(step.op, step.info);
         }
+        optimizer.clear_pool(); // the replay renumbered the mesh
         (void)found;
       }
       timer.reset(); timer.start();

@@ -225,21 +225,21 @@ public:
   struct Dijkstra_visitor : public boost::default_dijkstra_visitor
   {
     std::size_t goal = 0;
-    const std::vector<double>* dist = nullptr;
+    const Gp_search* s = nullptr;
     double* best = nullptr;
     std::size_t* last = nullptr;
     double collapse_cost = 0;
     template <class G>
     void examine_vertex(std::size_t u, const G&) const
     {
-      if((*dist)[u] >= *best) throw Dijkstra_done();
+      if(s->distance(u) >= *best) throw Dijkstra_done();
     }
     template <class E, class G>
     void examine_edge(const E& e, const G&) const
     {
       if(e.target != goal) return;
       const double w = 1. + (State_machine_graph<FaceGraph>::operation(e.target) == Atomic_operation::collapse ? collapse_cost : 0.);
-      if((*dist)[e.source] + w < *best) { *best = (*dist)[e.source] + w; *last = e.source; }
+      if(s->distance(e.source) + w < *best) { *best = s->distance(e.source) + w; *last = e.source; }
     }
   };
   struct Step_weight
@@ -255,31 +255,62 @@ public:
     }
   };
 
+  // Distances valid in the current search only (stamped), so that a search costs what it
+  // reaches instead of an initialisation over the whole graph; reached vertices are listed.
+  double distance(std::size_t v) const
+  {
+    return m_dist_stamp[v] == m_dist_epoch ? m_dist[v] : (std::numeric_limits<double>::max)();
+  }
+  struct Dist_map
+  {
+    typedef std::size_t key_type;
+    typedef double value_type;
+    typedef double reference;
+    typedef boost::read_write_property_map_tag category;
+    Gp_search* s = nullptr;
+    friend double get(const Dist_map& m, std::size_t v) { return m.s->distance(v); }
+    friend void put(const Dist_map& m, std::size_t v, double d) { m.s->set_distance(v, d); }
+  };
+  void set_distance(std::size_t v, double d)
+  {
+    if(m_dist_stamp[v] != m_dist_epoch) {
+      m_dist_stamp[v] = m_dist_epoch;
+      m_reached.push_back(v);
+    }
+    m_dist[v] = d;
+  }
+
   bool bgl_cheapest_path(std::size_t src, std::size_t goal, std::vector<std::size_t>& path)
   {
     const Filtered_graph fg = filtered_graph();
     const std::size_t n = m_pred.size();
-    m_dist.assign(n, (std::numeric_limits<double>::max)());
-    m_dpred.resize(n);
+    if(m_dist.size() != n) { m_dist.assign(n, 0.); m_dist_stamp.assign(n, 0); m_dpred.assign(n, 0); }
+    {
+      std::vector<unsigned>* arrays[] = {&m_dist_stamp};
+      m_dist_epoch = m_dist_epoch_counter.next(arrays, 1);
+    }
+    m_reached.clear();
     double best = (std::numeric_limits<double>::max)();
     std::size_t last = gp_npos;
     Dijkstra_visitor vis;
     vis.goal = goal;
-    vis.dist = &m_dist;
+    vis.s = this;
     vis.best = &best;
     vis.last = &last;
     vis.collapse_cost = m_collapse_cost;
     Step_weight w;
     w.collapse_cost = m_collapse_cost;
+    Dist_map dm;
+    dm.s = this;
+    auto pm = boost::make_iterator_property_map(m_dpred.begin(), boost::typed_identity_property_map<std::size_t>());
+    put(dm, src, 0.);
+    put(pm, src, src);
     try {
-      boost::dijkstra_shortest_paths_no_color_map(fg, src,
-        boost::predecessor_map(boost::make_iterator_property_map(m_dpred.begin(), boost::typed_identity_property_map<std::size_t>()))
-        .distance_map(boost::make_iterator_property_map(m_dist.begin(), boost::typed_identity_property_map<std::size_t>()))
-        .weight_map(w)
-        .vertex_index_map(boost::typed_identity_property_map<std::size_t>())
-        .visitor(vis));
+      boost::dijkstra_shortest_paths_no_color_map_no_init(fg, src, pm, dm, w,
+        boost::typed_identity_property_map<std::size_t>(), std::less<double>(), boost::closed_plus<double>(),
+        (std::numeric_limits<double>::max)(), 0., vis);
     } catch(const Dijkstra_done&) {}
-    m_last_visited = 0;
+    m_last_visited = m_reached.size();
     if(last == gp_npos) return false;
     path.clear();
     for(std::size_t v = last; v != src; v = m_dpred[v]) {
@@ -290,6 +321,9 @@ public:
     std::reverse(path.begin(), path.end());
     return true;
   }
+
+  // The vertices the last failed search reached: none of them leads to the goal.
+  const std::vector<std::size_t>& last_reached() const { return m_collapse_cost > 0 ? m_reached : m_queue; }
 
   bool bgl_shortest_path(std::size_t src, std::size_t goal, std::vector<std::size_t>& path)
   {
@@ -418,6 +452,10 @@ private:
   std::vector<std::uint32_t> m_pred;
   double m_collapse_cost = 0;
   std::vector<double> m_dist;
+  std::vector<unsigned> m_dist_stamp;
+  unsigned m_dist_epoch = 0;
+  Epoch m_dist_epoch_counter;
+  std::vector<std::size_t> m_reached;
   std::vector<std::size_t> m_dpred;
   std::vector<unsigned> m_forbid_stamp;
   std::vector<std::uint8_t> m_static_ok;
