@@ -34,7 +34,7 @@ exclude='^consumer_project$|_NOT_BUILT$'
 # The optimizer's whole-mesh runs (every shared mesh, fertility to the end, several seeds)
 # take minutes each under ASan; they run unsanitized in scripts/test.sh, and the sanitized
 # run keeps the optimizer's cubes, budget, strong-guarantee and determinism tests.
-slow=${SANITIZE_SLOW_TESTS-'^GPSearch\.(EveryStartOnFandisk|RandomStartsOnFertility)$|^(AllSharedMeshes|SharedAndGenerated)/Optimizer(OnSharedMesh|EveryOperator)\.|^OptimizerSharedMeshes\.(FertilityFullRun|DrillholeAlreadyOptimizedStaysWithin216Patches)$|^OptimizerFeatures\.|^OptimizerStrongGuarantee\.VisitorThrowRestoresMeshAndUserMap$'}
+slow=${SANITIZE_SLOW_TESTS-'^GPSearch\.(EveryStartOnFandisk|RandomStartsOnFertility)$|^(AllSharedMeshes|SharedAndGenerated)/Optimizer(OnSharedMesh|EveryOperator)\.|^OptimizerSharedMeshes\.(FertilityFullRun|FertilityBeatsThePapersPointOnBothAxes|DrillholeAlreadyOptimizedStaysWithin216Patches)$|^OptimizerFeatures\.|^OptimizerStrongGuarantee\.VisitorThrowRestoresMeshAndUserMap$'}
 [ -n "$slow" ] && exclude="$exclude|$slow"
 [ -n "${SANITIZE_CTEST_EXCLUDE:-}" ] && exclude="$exclude|$SANITIZE_CTEST_EXCLUDE"
 echo "sanitize: ctest -E '$exclude'"

@@ -522,8 +522,10 @@ TEST(OptimizerStrongGuarantee, VisitorThrowRestoresMeshAndUserMap)
     // "pm is restored exactly": no property map of the optimizer may be left behind.
     EXPECT_EQ(property_names(m), props) << "the optimizer's own property maps are left on the mesh after a throw";
 
-    // And the mesh is still usable by the optimizer.
-    const Report r = QMS::optimize_base_complex(m, QMS::parameters::edge_is_feature_map(efm));
+    // And the mesh is still usable by the optimizer (one operator shows it; a full run
+    // would triple the test's time).
+    const Report r = QMS::optimize_base_complex(m, QMS::parameters::edge_is_feature_map(efm,
+                       QMS::parameters::maximum_number_of_operations(std::size_t(1))));
     EXPECT_GE(r.operations, 1u);
   }
 }

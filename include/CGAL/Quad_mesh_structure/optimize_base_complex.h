@@ -145,7 +145,7 @@ public:
     std::uint32_t seed = 0;
     std::size_t columns_per_helix = 6;
     std::size_t improving_helices_per_round = 10; // helices with an improving correction to compare
-    std::size_t helices_per_round = 80;          // helices tried at most per round (cost bound)
+    std::size_t helices_per_round = 120;         // helices searched at most per round (cost bound)
     std::size_t lookahead_depth = 4;
     std::size_t lookahead_nodes = 40;
     // Every column is closed twice: preferring fewer collapses (cost 2, see
@@ -356,6 +356,7 @@ public:
     for(std::size_t r = 0; r < records_.size(); ++r)
       if(records_[r].alive) { known.emplace(helix_key(records_[r].halfedges), r); records_[r].alive = false; }
     std::unique_ptr<GP_operator_finder<Mesh> > finder;
+    std::size_t searched = 0;
     for(std::size_t i = 0; i < helices.size(); ++i) {
       const Helix& helix = helices[i];
       auto it = known.find(helix_key(helix.dual_halfedges));
@@ -364,6 +365,10 @@ public:
         records_[it->second].current = i;
         continue;
       }
+      // Bounded work per round on large meshes: the helices beyond the bound (the least
+      // wound) are searched in a later round, if they still exist.
+      if(++searched > settings_.helices_per_round)
+        continue;
       const std::size_t r = records_.size();
       records_.push_back(Helix_record{helix.dual_halfedges, true, i});
       visitor_.on_helix_selected(helix);
