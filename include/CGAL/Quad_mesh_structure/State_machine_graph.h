@@ -18,6 +18,7 @@
 #include <boost/iterator/iterator_facade.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -156,7 +157,9 @@ public:
     State_machine_edge m_edge;
   };
 
-  /// Builds the graph of `g`: one table from halfedge indices to halfedges, nothing else.
+  /// Builds the graph of `g`: a table from halfedge indices to halfedges, and for every
+  /// interior dual halfedge the indices of its straight, left and right continuations, so
+  /// that a search reads out-edges from one array instead of walking the mesh.
   explicit State_machine_graph(const FaceGraph& g)
     : m_g(&g), m_hidx(CGAL::get_initialized_halfedge_index_map(g))
   {
@@ -166,6 +169,14 @@ public:
     m_halfedges.assign(n, Face_graph_traits::null_halfedge());
     for(halfedge_descriptor h : halfedges(g))
       m_halfedges[get(m_hidx, h)] = h;
+    m_continuation.assign(3 * n, no_continuation);
+    for(halfedge_descriptor h : halfedges(g)) {
+      if(is_border(h, g) || is_border(opposite(h, g), g))
+        continue; // no out-edge (see out_degree())
+      const std::size_t i = index(h);
+      for(Turn t : {Turn::straight, Turn::left, Turn::right})
+        m_continuation[3 * i + std::size_t(t)] = std::uint32_t(index(next_dual_halfedge(h, t, g)));
+    }
   }
 
   /// The quad mesh of the graph.
@@ -197,8 +208,7 @@ public:
   /// boundary (there is no quad to enter) or leaves the outer face (no walker stands there).
   std::size_t out_degree(vertex_descriptor v) const
   {
-    const halfedge_descriptor h = dual_halfedge(v);
-    if(h == Face_graph_traits::null_halfedge() || is_border(h, *m_g) || is_border(opposite(h, *m_g), *m_g))
+    if(m_continuation[v - v % 3] == no_continuation)
       return 0;
     return operation(v) == Atomic_operation::collapse ? 3 : 2;
   }
@@ -206,13 +216,15 @@ public:
   /// The `k`-th out-edge of `v`, `k < out_degree(v)`.
   State_machine_edge out_edge(vertex_descriptor v, int k) const
   {
-    State_transition tr[3];
-    automaton_transitions(operation(v), tr);
-    const halfedge_descriptor n = next_dual_halfedge(dual_halfedge(v), tr[k].turn, *m_g);
+    // automaton_transitions() as a table: (turn, state) per (state, k).
+    static constexpr unsigned char turn_of[3][3] = {{0, 2, 0}, {0, 1, 2}, {0, 1, 0}};
+    static constexpr unsigned char state_of[3][3] = {{0, 1, 0}, {1, 0, 2}, {2, 1, 0}};
+    const std::size_t s = v % 3;
+    const unsigned char turn = turn_of[s][k];
     State_machine_edge e;
     e.source = v;
-    e.target = vertex(n, tr[k].state);
-    e.turn = tr[k].turn;
+    e.target = 3 * std::size_t(m_continuation[v - s + turn]) + state_of[s][k];
+    e.turn = Turn(turn);
     return e;
   }
 
@@ -224,9 +236,13 @@ public:
   }
 
 private:
+  static constexpr std::uint32_t no_continuation = (std::numeric_limits<std::uint32_t>::max)();
   const FaceGraph* m_g;
   Halfedge_index_map m_hidx;
   std::vector<halfedge_descriptor> m_halfedges;
+  // 3 * index(h) + turn -> index of next_dual_halfedge(h, turn); no_continuation where h
+  // has no out-edge
+  std::vector<std::uint32_t> m_continuation;
 };
 
 } // namespace Quad_mesh_structure
