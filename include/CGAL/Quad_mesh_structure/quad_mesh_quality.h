@@ -10,6 +10,7 @@
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/Kernel_traits.h>
+#include <boost/container/small_vector.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -29,7 +30,7 @@ double scaled_jacobian(typename boost::graph_traits<FaceGraph>::face_descriptor 
 {
   typedef typename boost::property_traits<VertexPointMap>::value_type Point;
   typedef typename CGAL::Kernel_traits<Point>::Kernel::Vector_3 Vector;
-  std::vector<Point> p;
+  boost::container::small_vector<Point, 8> p; // no allocation for a quad: smoothing calls this per move
   for(auto v : vertices_around_face(halfedge(f, g), g))
     p.push_back(get(vpm, v));
   const std::size_t n = p.size();

@@ -158,6 +158,17 @@ q_helix_corrections(GP_operator_finder<FaceGraph, VertexPointMap>& finder, const
   for(std::size_t i = 0; i < first_winding; ++i) positions[i] = i;
   internal::seeded_shuffle(positions, seed);
 
+  // The shifts never used, whatever the column: the helix's side halfedges and the protected
+  // ones (collected once; each column then skips its own halfedges).
+  std::vector<halfedge_descriptor> never_shifted;
+  for(auto h : halfedges(g)) {
+    const std::size_t i = get(CGAL::halfedge_index, g, h);
+    if(sides[i] || (!protected_halfedges.empty() && protected_halfedges[i]))
+      never_shifted.push_back(h);
+  }
+  std::vector<char>& in_column = sides; // reused: 2 marks a halfedge of the current column
+  std::vector<Step> forbidden;
+
   std::vector<std::vector<halfedge_descriptor> > tried;
   std::size_t columns = 0;
   for(std::size_t pos : positions) {
@@ -179,20 +190,23 @@ q_helix_corrections(GP_operator_finder<FaceGraph, VertexPointMap>& finder, const
         (!protected_halfedges.empty() && protected_halfedges[get(CGAL::halfedge_index, g, h)]);
     if(touches_protected)
       continue;
-    std::vector<char> in_column(num_halfedges(g), 0);
-    for(auto h : col.first) in_column[get(CGAL::halfedge_index, g, h)] = 1;
+    std::vector<char> saved_marks;
+    for(auto h : col.first) {
+      char& mark = in_column[get(CGAL::halfedge_index, g, h)];
+      saved_marks.push_back(mark);
+      mark = 2;
+    }
+    forbidden.clear();
+    for(auto h : never_shifted)
+      if(in_column[get(CGAL::halfedge_index, g, h)] != 2) {
+        forbidden.push_back(Step{h, Atomic_operation::shift_left});
+        forbidden.push_back(Step{h, Atomic_operation::shift_right});
+      }
+    for(std::size_t k = col.first.size(); k-- > 0;) // in reverse: a halfedge may repeat
+      in_column[get(CGAL::halfedge_index, g, col.first[k])] = saved_marks[k];
     for(Atomic_operation shift : {Atomic_operation::shift_right, Atomic_operation::shift_left}) {
       std::vector<Step> open_path;
       for(auto h : col.first) open_path.push_back(Step{h, shift});
-      std::vector<Step> forbidden;
-      for(auto h : halfedges(g)) {
-        const std::size_t i = get(CGAL::halfedge_index, g, h);
-        if(in_column[i]) continue;
-        if(sides[i] || (!protected_halfedges.empty() && protected_halfedges[i])) {
-          forbidden.push_back(Step{h, Atomic_operation::shift_left});
-          forbidden.push_back(Step{h, Atomic_operation::shift_right});
-        }
-      }
       std::optional<GP_operator<FaceGraph> > op = finder.close(open_path, forbidden);
       if(!op)
         continue;

@@ -117,6 +117,7 @@ public:
     m_static_ok.assign(nvert, 0);
     for(std::size_t v = 0; v < nvert; ++v)
       m_static_ok[v] = statically_allowed(v) ? 1 : 0;
+    mark_static_exclusions();
     m_fv_stamp.assign(c.nf, 0);
     m_fv_count.assign(c.nf, 0);
     m_fv_entry.assign(c.nf, gp_npos32);
@@ -157,7 +158,8 @@ public:
     return !(m_c.vflags[m_c.vi(moved_to)] & gp_v_frozen);
   }
 
-  bool keep_vertex(std::size_t v) const { return m_static_ok[v] && m_forbid_stamp[v] != m_forbid_epoch; }
+  // One load: stamps of earlier calls are below the current epoch, static exclusions above.
+  bool keep_vertex(std::size_t v) const { return m_forbid_stamp[v] < m_forbid_epoch; }
 
   // Blocks the transitions that pass through a face the prefix already visited, unless it
   // is the second pass the paper allows (straight, orthogonal to a first straight collapse
@@ -184,8 +186,10 @@ public:
   {
     std::vector<unsigned>* arrays[] = {&m_forbid_stamp};
     m_forbid_epoch = m_forbid_epoch_counter.next(arrays, 1);
+    if(m_forbid_epoch == 1) // the stamps were cleared when the epoch wrapped around
+      mark_static_exclusions();
   }
-  void forbid(std::size_t v) { m_forbid_stamp[v] = m_forbid_epoch; }
+  void forbid(std::size_t v) { if(m_forbid_stamp[v] != static_exclusion) m_forbid_stamp[v] = m_forbid_epoch; }
 
   // The faces visited by the prefix v_0..v_k: visit i is the transition v_i -> v_{i+1}
   // through face(opposite(h_i)).
@@ -421,6 +425,12 @@ public:
   }
 
 private:
+  static constexpr unsigned static_exclusion = (std::numeric_limits<unsigned>::max)();
+  void mark_static_exclusions()
+  {
+    for(std::size_t v = 0; v < m_static_ok.size(); ++v)
+      if(!m_static_ok[v]) m_forbid_stamp[v] = static_exclusion;
+  }
   void new_color_epoch()
   {
     if(++m_color_epoch >= (1u << 29)) { // the epoch must fit beside the colour
