@@ -228,6 +228,18 @@ public:
     return e;
   }
 
+  /// The index of the dual halfedge whose `turn` continuation is the halfedge of index `i`
+  /// (the graph is searched backwards with it), or `std::size_t(-1)` if there is none.
+  std::size_t predecessor_index(std::size_t i, Turn turn) const
+  {
+    const halfedge_descriptor h = m_halfedges[i];
+    if(h == Face_graph_traits::null_halfedge()) return std::size_t(-1);
+    const halfedge_descriptor t = turn == Turn::straight ? prev(prev(h, *m_g), *m_g)
+                                : turn == Turn::left     ? next(h, *m_g) : prev(h, *m_g);
+    const std::size_t p = index(opposite(t, *m_g));
+    return m_continuation[3 * p + std::size_t(turn)] == i ? p : std::size_t(-1);
+  }
+
   /// The out-edges of `v`, one per automaton transition (see `out_degree()`).
   std::pair<Out_edge_iterator, Out_edge_iterator> out_edges(vertex_descriptor v) const
   {

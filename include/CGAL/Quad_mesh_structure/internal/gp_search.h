@@ -112,6 +112,7 @@ public:
     BOOST_CONCEPT_ASSERT((boost::ReadWritePropertyMapConcept<Color_map, std::size_t>));
     const std::size_t nvert = c.smg.number_of_graph_vertices();
     m_color.assign(nvert, 0);
+    m_back_stamp.assign(nvert, 0);
     m_pred.assign(nvert, gp_npos32);
     m_forbid_stamp.assign(nvert, 0);
     m_static_ok.assign(nvert, 0);
@@ -329,8 +330,55 @@ public:
   // The vertices the last failed search reached: none of them leads to the goal.
   const std::vector<std::size_t>& last_reached() const { return m_collapse_cost > 0 ? m_reached : m_queue; }
 
+  // Whether no path of the filtered graph leads from `src` into `goal`, decided by searching
+  // backwards from `goal` over the same filters: true if the vertices that can reach it run
+  // out (within `budget`) without meeting `src`. A search that cannot succeed otherwise
+  // explores everything reachable from `src` (on a large mesh, the whole graph); this answers
+  // the same, usually after a handful of vertices (the goal is boxed in by the prefix and
+  // the forbidden shifts).
+  bool goal_unreachable(std::size_t src, std::size_t goal, std::size_t budget)
+  {
+    if(!keep_vertex(goal)) return true; // filtered_graph drops every edge into it
+    if(++m_back_epoch == 0) { std::fill(m_back_stamp.begin(), m_back_stamp.end(), 0u); m_back_epoch = 1; }
+    // (state of the predecessor, turn) per state of the vertex entered: automaton_transitions() reversed
+    static constexpr unsigned char n_in[3] = {2, 3, 2};
+    static constexpr unsigned char in_state[3][3] = {{0, 1, 0}, {0, 1, 2}, {1, 2, 0}};
+    static constexpr Turn in_turn[3][3] = {{Turn::straight, Turn::left, Turn::straight},
+                                           {Turn::right, Turn::straight, Turn::left},
+                                           {Turn::right, Turn::straight, Turn::straight}};
+    m_back_queue.clear();
+    m_back_queue.push_back(goal);
+    m_back_stamp[goal] = m_back_epoch;
+    for(std::size_t head = 0; head < m_back_queue.size(); ++head) {
+      const std::size_t w = m_back_queue[head];
+      const std::size_t sw = w % 3;
+      for(int k = 0; k < n_in[sw]; ++k) {
+        const std::size_t p = m_c.smg.predecessor_index(w / 3, in_turn[sw][k]);
+        if(p == std::size_t(-1)) continue;
+        State_machine_edge e;
+        e.source = 3 * p + in_state[sw][k];
+        e.target = w;
+        e.turn = in_turn[sw][k];
+        if(!keep_transition(e)) continue;
+        if(e.source == src) return false;
+        if(!keep_vertex(e.source) || m_back_stamp[e.source] == m_back_epoch) continue;
+        m_back_stamp[e.source] = m_back_epoch;
+        if(m_back_queue.size() >= budget) return false; // undecided: search forwards
+        m_back_queue.push_back(e.source);
+      }
+    }
+    return true;
+  }
+
   bool bgl_shortest_path(std::size_t src, std::size_t goal, std::vector<std::size_t>& path)
   {
+    // Budget 256: the least total work (both directions) measured on fertility and dragon.
+    if(goal_unreachable(src, goal, 256)) {
+      m_last_visited = m_back_queue.size();
+      m_queue.clear(); // last_reached(): this search reached nothing forwards
+      m_reached.clear();
+      return false;
+    }
     if(m_collapse_cost > 0)
       return bgl_cheapest_path(src, goal, path);
     new_color_epoch();
@@ -474,6 +522,9 @@ private:
   std::vector<std::uint32_t> m_fv_entry, m_pe_entry;
   std::vector<std::uint32_t> m_face_of_halfedge;
   std::vector<std::size_t> m_queue;
+  std::vector<unsigned> m_back_stamp; // goal_unreachable(): vertices met, by epoch
+  unsigned m_back_epoch = 0;
+  std::vector<std::size_t> m_back_queue;
   std::size_t m_goal = 0;
   std::uint32_t m_start_face = gp_npos32;
   std::size_t m_last_visited = 0;
