@@ -286,6 +286,10 @@ public:
     }
     return out;
   }
+  /// Internal: whether the pending successful trial disconnected `x` (a halfedge, vertex or
+  /// face): such elements stay in the mesh until `commit()` and must be skipped.
+  template <class Element>
+  bool removed_by_trial(Element x) const { return m_executor->removed_by_run(x); }
   /// Internal: see `trial()`.
   void commit() { m_executor->commit(); }
   /// Internal: see `trial()`.

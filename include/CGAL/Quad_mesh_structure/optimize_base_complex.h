@@ -99,6 +99,100 @@ std::size_t count_patches(const Mesh& m)
     .number_of_patches;
 }
 
+// count_patches() on flat index arrays reused across calls, for the many candidate
+// evaluations: the same cuts (separatrices and boundary, no features) and the same number,
+// which does not depend on the order lines are traced or faces are flooded. `removed(x)`
+// names elements to skip besides garbage: after a trial execution the mesh still holds the
+// elements the operator disconnected, until commit.
+template <class Point>
+class Patch_counter
+{
+public:
+  typedef CGAL::Surface_mesh<Point> Mesh;
+  typedef typename Mesh::Vertex_index V;
+  typedef typename Mesh::Halfedge_index H;
+  typedef typename Mesh::Face_index F;
+
+  template <class Removed>
+  std::size_t operator()(const Mesh& m, const Removed& removed)
+  {
+    const bool garbage = m.has_garbage();
+    const std::size_t nv = m.num_vertices(), ne = m.num_edges(), nf = m.num_faces();
+    enum : char { singular = 1, border = 2 };
+    vflags_.assign(nv, 0);
+    for(std::size_t i = 0; i < nv; ++i) {
+      const V v(static_cast<typename Mesh::size_type>(i));
+      if((garbage && m.is_removed(v)) || removed(v)) continue;
+      const H h0 = m.halfedge(v);
+      if(h0 == Mesh::null_halfedge()) continue;
+      std::size_t d = 0;
+      bool b = false;
+      H h = h0;
+      do { // halfedges around the target, as degree() and is_border(v) walk them
+        ++d;
+        b = b || m.is_border(h);
+        h = m.opposite(m.next(h));
+      } while(h != h0);
+      vflags_[i] = char((d != (b ? 3u : 4u) ? singular : 0) | (b ? border : 0));
+    }
+    cut_.assign(ne, 0);
+    for(std::size_t i = 0; i < ne; ++i) {
+      const H h(static_cast<typename Mesh::size_type>(2 * i));
+      if(m.is_border(h) || m.is_border(m.opposite(h))) cut_[i] = 1;
+    }
+    // trace_separatrices()
+    for(std::size_t i = 0; i < nv; ++i) {
+      if(!(vflags_[i] & singular)) continue;
+      const V v(static_cast<typename Mesh::size_type>(i));
+      const H h0 = m.halfedge(v);
+      H hin = h0;
+      do {
+        H h = m.opposite(hin);
+        while(!cut_[std::size_t(h) / 2]) {
+          cut_[std::size_t(h) / 2] = 1;
+          const char w = vflags_[std::size_t(m.target(h))];
+          if(w & (singular | border)) break;
+          h = m.next(m.opposite(m.next(h))); // straight on through a regular interior vertex
+        }
+        hin = m.opposite(m.next(hin));
+      } while(hin != h0);
+    }
+    // Face components across uncut edges.
+    seen_.assign(nf, 0);
+    std::size_t patches = 0;
+    for(std::size_t i = 0; i < nf; ++i) {
+      const F f(static_cast<typename Mesh::size_type>(i));
+      if(seen_[i] || (garbage && m.is_removed(f)) || removed(f)) continue;
+      ++patches;
+      seen_[i] = 1;
+      stack_.assign(1, f);
+      while(!stack_.empty()) {
+        const F c = stack_.back();
+        stack_.pop_back();
+        const H h0 = m.halfedge(c);
+        H h = h0;
+        do {
+          if(!cut_[std::size_t(h) / 2]) {
+            const F o = m.face(m.opposite(h));
+            if(!seen_[std::size_t(o)]) { seen_[std::size_t(o)] = 1; stack_.push_back(o); }
+          }
+          h = m.next(h);
+        } while(h != h0);
+      }
+    }
+    return patches;
+  }
+
+  std::size_t operator()(const Mesh& m)
+  {
+    return (*this)(m, [](auto) { return false; });
+  }
+
+private:
+  std::vector<char> vflags_, cut_, seen_;
+  std::vector<F> stack_;
+};
+
 // Sum of |pitch| x length over the minimal helices: lower when helices lose pitch or
 // shrink; orders the lossless operators tried first when the optimizer looks ahead.
 template <class Detection>
@@ -216,19 +310,34 @@ public:
     return out;
   }
 
-  // Trial-executes `e.op` on a copy of `m` (`patches` patches) and fills in its figures and
-  // score; false if it does not execute. With `keep_child` the copy is kept in `e.child`.
-  bool evaluate(const Mesh& m, std::size_t patches, Evaluated& e, bool keep_child)
+  // Trial-executes `e.op` on `m` (`patches` patches) and fills in its figures and score;
+  // false if it does not execute. With `keep_child` it runs on a copy, kept in `e.child`;
+  // otherwise in place with `finder`'s undo-logged trial (built on `m`), counted before the
+  // rollback: what execute_gp_operator() would do on a copy, without the copy.
+  bool evaluate(Mesh& m, std::size_t patches, Evaluated& e, bool keep_child, GP_operator_finder<Mesh>& finder)
   {
     CGAL::Real_timer timer;
     timer.start();
-    auto trial = std::make_shared<Mesh>(m);
-    const GP_execution_result r = execute_gp_operator(*trial, e.op, gp_parameters(*trial));
+    GP_execution_result r;
+    std::size_t patches_after = 0;
+    std::shared_ptr<Mesh> trial;
+    if(keep_child) {
+      trial = std::make_shared<Mesh>(m);
+      r = execute_gp_operator(*trial, e.op, gp_parameters(*trial));
+      if(r)
+        patches_after = patch_counter_(*trial);
+    } else {
+      r = finder.trial(e.op.steps, long(e.op.predicted_removed_faces), true);
+      if(r) {
+        Rollback_guard guard{finder};
+        patches_after = patch_counter_(m, [&](auto x) { return finder.removed_by_trial(x); });
+      }
+    }
     ++report_.candidates_evaluated;
     if(r) {
       e.info.patches_before = patches;
       e.info.faces_before = m.number_of_faces();
-      e.info.patches_after = count_patches(*trial);
+      e.info.patches_after = patches_after;
       e.info.removed_faces = r.removed_faces;
       // Efficiency: patches gained per quad lost (+1, so lossless gains rank by size).
       e.score = e.info.patches_after < patches
@@ -283,7 +392,7 @@ public:
         e.info.helix_pitch = helix.pitch;
         e.info.helix_winding_number = helix.winding_number;
         e.info.closed_column = c.closed_column;
-        if(!evaluate(m, patches, e, lossless))
+        if(!evaluate(m, patches, e, lossless, finder))
           continue;
         improving = improving || is_improving(e);
         out.push_back(std::move(e));
@@ -414,9 +523,13 @@ public:
             internal::mark_side_halfedges(other, m, protection[hi], &region);
       }
       p.evaluated_at = operations;
+      if(!finder) {
+        finder.reset(new GP_operator_finder<Mesh>(m, gp_parameters(m)));
+        finder->set_collapse_cost(settings_.collapse_cost);
+      }
       p.alive = !shifts_protected(p.e.op, protection[hi]) &&
                 m.number_of_faces() >= settings_.minimum_faces + p.e.op.predicted_removed_faces &&
-                evaluate(m, patches, p.e, false);
+                evaluate(m, patches, p.e, false, *finder);
     };
     typedef std::pair<double, std::size_t> Key; // (score, -index as tie-break through greater index last)
     auto key = [&](std::size_t i) {
@@ -544,11 +657,19 @@ public:
   }
 
 private:
+  // Rolls a pending trial back however the scope is left.
+  struct Rollback_guard
+  {
+    GP_operator_finder<Mesh>& finder;
+    ~Rollback_guard() { finder.rollback(); }
+  };
+
   Settings settings_;
   Visitor& visitor_;
   Base_complex_optimization_report& report_;
   std::vector<Pooled> pool_;
   std::vector<Helix_record> records_;
+  Patch_counter<Point> patch_counter_;
 };
 
 } // namespace internal

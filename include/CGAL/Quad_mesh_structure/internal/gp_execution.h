@@ -126,6 +126,11 @@ public:
     return r;
   }
 
+  /// Whether the last successful run disconnected `x` (a halfedge, vertex or face); valid
+  /// until `commit()` or `rollback()`, while the mesh still holds such elements.
+  template <class Element>
+  bool removed_by_run(Element x) const { return dead(x); }
+
   /// Glued edge pairs (kept, removed) of the last run, for updating edge property maps.
   const std::vector<std::pair<halfedge_descriptor, halfedge_descriptor> >& glued_edges() const { return m_glued; }
 
