@@ -184,6 +184,21 @@ def main():
         print("%s, %.1f s wall" % (row["status"], wall), flush=True)
         rows.append(row)
 
+    # FERTILITY once more with the paper's output size as a floor: the comparison of issue 5.
+    fert_min = None
+    fert_path = next((path for name, path in meshes if name == "fertility_3357q.off"), None)
+    if fert_path:
+        print("%-32s" % ("fertility --min-faces %d" % FERTILITY_PAPER_FACES), end=" ", flush=True)
+        out_json = os.path.join(work, "fertility_min.json")
+        rc, out, err, wall = run([cli, "optimize", fert_path, os.path.join(work, "fertility_min.off"), "--json",
+                                  out_json, "--quiet", "--min-faces", str(FERTILITY_PAPER_FACES)] + extra,
+                                 args.max_seconds)
+        if rc == 0:
+            with open(out_json) as f:
+                fert_min = json.load(f)
+            fert_min["wall"] = wall
+        print("%s, %.1f s wall" % ("ok" if rc == 0 else rc, wall), flush=True)
+
     nproc, cpu, ram = machine()
     commit = git("rev-parse", "HEAD")
     subject = git("log", "-1", "--format=%s")
@@ -296,6 +311,15 @@ def main():
     else:
         L.append("FERTILITY was not optimized in this run.")
     L.append("")
+    if fert_min:
+        o = fert_min["output"]
+        L.append("With `--min-faces %d` (no operator may leave fewer quads): **%d quads, %d patches**, "
+                 "%d singular vertices (input %d), %d operations, %.1f s wall, Hausdorff %s of the diagonal, "
+                 "scaled Jacobian min %s (paper: 2387 quads, 526 patches)." % (
+                     FERTILITY_PAPER_FACES, o["faces"], o["base_complex_patches"], o["singular_vertices"],
+                     fert_min["input"]["singular_vertices"], fert_min["operations"], fert_min["wall"],
+                     fmt(fert_min["hausdorff_relative"]), fmt(fert_min["min_scaled_jacobian"])))
+        L.append("")
 
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
     with open(args.out, "w") as f:

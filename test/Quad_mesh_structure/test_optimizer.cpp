@@ -51,7 +51,10 @@ namespace {
 // tens of seconds: they get one operation; fertility runs fully in FertilityFullRun.
 std::size_t operation_budget(const std::string& file)
 {
-  for(const char* big : {"dragon", "gargoyle", "bunny", "joint"})
+  // Dragon (>= 10000 quads) applies several disjoint operators in its first round: a budget
+  // of 3 makes that path run under the invariant checks.
+  if(file.find("dragon") != std::string::npos) return 3;
+  for(const char* big : {"gargoyle", "bunny", "joint"})
     if(file.find(big) != std::string::npos) return 1;
   return (std::numeric_limits<std::size_t>::max)();
 }

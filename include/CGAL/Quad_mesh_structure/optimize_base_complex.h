@@ -249,6 +249,11 @@ public:
     double collapse_cost = 2;
     double second_collapse_cost = 0; // < 0: no second search
     std::size_t minimum_faces = 0;
+    // Meshes with at least this many faces apply several disjoint operators per round
+    // (apply_disjoint()). Below, one per round: on fertility (3357 quads) several per round
+    // lost quality (helper's measurement on the earlier optimizer: best patch count at
+    // >= 2387 quads 708 -> 742..884), while dragon (23157) needs it to finish.
+    std::size_t several_operators_from_faces = 10000;
   };
 
   Base_complex_optimizer(const Settings& s, Visitor& v, Base_complex_optimization_report& r)
@@ -569,29 +574,131 @@ public:
 
   Pooled& pooled(std::size_t i) { return pool_[i]; }
 
-  // Applies pool entry `i` to `m` and collects the garbage, keeping the pool's halfedges
-  // valid: entries that used a removed halfedge are dropped, the others renumbered.
+  // Flags (by vertex index) the corners of the faces `op` walks through and their
+  // neighbours in incident faces: what executing it may change or read.
+  static void block_around(const Mesh& m, const GP_operator<Mesh>& op, std::vector<char>& blocked)
+  {
+    for(const auto& s : op.steps)
+      for(auto h : {s.halfedge, m.opposite(s.halfedge)}) {
+        if(m.is_border(h)) continue;
+        for(auto v : vertices_around_face(h, m))
+          for(auto f : faces_around_target(m.halfedge(v), m))
+            if(f != Mesh::null_face())
+              for(auto w : vertices_around_face(m.halfedge(f), m))
+                blocked[std::size_t(w)] = 1;
+      }
+  }
+  static bool is_blocked(const Mesh& m, const GP_operator<Mesh>& op, const std::vector<char>& blocked)
+  {
+    for(const auto& s : op.steps)
+      for(auto h : {s.halfedge, m.opposite(s.halfedge)}) {
+        if(m.is_removed(m.edge(h))) return true;
+        if(m.is_border(h)) continue;
+        if(m.is_removed(m.face(h))) return true;
+        for(auto v : vertices_around_face(h, m))
+          if(blocked[std::size_t(v)]) return true;
+      }
+    return false;
+  }
+
+  // Applies pool entry `i` to `m` (garbage is collected by collect_garbage()). On a large
+  // mesh it first flags the surroundings of the operator for apply_disjoint().
   GP_execution_result apply_pooled(Mesh& m, std::size_t i)
   {
+    blocked_.clear();
+    if(m.number_of_faces() >= settings_.several_operators_from_faces) {
+      blocked_.assign(m.num_vertices(), 0);
+      block_around(m, pool_[i].e.op, blocked_);
+    }
     const GP_execution_result r = execute_gp_operator(m, pool_[i].e.op, gp_parameters(m));
-    if(!r) return r;
-    pool_[i].alive = false;
+    if(r) pool_[i].alive = false;
+    return r;
+  }
+
+  // On large meshes, after the round's best operator (applied and garbage-collected): the
+  // other improving candidates of the pool, best cached score first, that lie away from
+  // everything applied this round (so the round's helices still describe their
+  // surroundings), trial-executed on the current mesh and applied if they still improve.
+  // `applied(i)` is called after each, on the garbage-collected mesh.
+  template <class Applied>
+  void apply_disjoint(Mesh& m, std::size_t& patches, std::size_t operations, std::size_t max_ops,
+                      const Applied& applied)
+  {
+    if(blocked_.empty()) // a small mesh (see apply_pooled())
+      return;
+    std::vector<std::size_t> order;
+    for(std::size_t i = 0; i < pool_.size(); ++i)
+      if(pool_[i].alive && pool_[i].evaluated_at != (std::numeric_limits<std::size_t>::max)() &&
+         is_improving(pool_[i].e))
+        order.push_back(i);
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return pool_[a].e.score > pool_[b].e.score;
+    });
+    std::unique_ptr<GP_operator_finder<Mesh> > finder;
+    for(std::size_t i : order) {
+      if(operations >= max_ops) break;
+      if(!pool_[i].alive) continue; // lost an edge to an operator of this round
+      Evaluated& c = pool_[i].e;
+      if(m.number_of_faces() < settings_.minimum_faces + c.op.predicted_removed_faces) continue;
+      if(is_blocked(m, c.op, blocked_)) continue;
+      CGAL::Real_timer timer;
+      timer.start();
+      if(!finder) finder.reset(new GP_operator_finder<Mesh>(m, gp_parameters(m)));
+      const GP_execution_result r = finder->trial(c.op.steps, long(c.op.predicted_removed_faces), true);
+      ++report_.candidates_evaluated;
+      std::size_t after = 0;
+      if(r) {
+        Rollback_guard guard{*finder};
+        after = patch_counter_(m, [&](auto x) { return finder->removed_by_trial(x); });
+      }
+      timer.stop();
+      report_.seconds_evaluation += timer.time();
+      if(!r) continue;
+      c.info.patches_before = patches;
+      c.info.faces_before = m.number_of_faces();
+      c.info.patches_after = after;
+      c.info.removed_faces = r.removed_faces;
+      if(!is_improving(c)) continue;
+      block_around(m, c.op, blocked_);
+      finder.reset(); // its tables describe the mesh before the operator
+      if(!execute_gp_operator(m, c.op, gp_parameters(m))) continue; // as the trial: a guard
+      pool_[i].alive = false;
+      patches = after;
+      ++operations;
+      const GP_operator<Mesh> op = c.op;
+      const Base_complex_optimization_candidate info = c.info;
+      collect_garbage(m);
+      applied(op, info);
+    }
+  }
+
+  // Collects the garbage of `m`, keeping the pool's halfedges valid: entries that used a
+  // removed halfedge are dropped, the others renumbered.
+  void collect_garbage(Mesh& m)
+  {
     for(auto& p : pool_)
       for(const auto& s : p.e.op.steps)
         if(m.is_removed(s.halfedge)) { p.alive = false; break; }
     for(auto& rec : records_)
       for(auto h : rec.halfedges)
         if(m.is_removed(h)) { rec.alive = false; break; }
-    auto remap = [&](const auto&, const auto& hmap, const auto&) {
+    // Inside the visitor the removal flags are already permuted: drop removed vertices first.
+    for(std::size_t v = 0; v < blocked_.size(); ++v)
+      if(blocked_[v] && m.is_removed(Vertex_index(typename Mesh::size_type(v)))) blocked_[v] = 0;
+    std::vector<char> blocked(blocked_.empty() ? 0 : m.number_of_vertices(), 0);
+    auto remap = [&](const auto& vmap, const auto& hmap, const auto&) {
       for(auto& p : pool_)
         if(p.alive)
           for(auto& s : p.e.op.steps) s.halfedge = hmap[s.halfedge];
       for(auto& rec : records_)
         if(rec.alive)
           for(auto& h : rec.halfedges) h = hmap[h];
+      for(std::size_t v = 0; v < blocked_.size(); ++v)
+        if(blocked_[v])
+          blocked[std::size_t(vmap[Vertex_index(typename Mesh::size_type(v))])] = 1;
     };
     m.collect_garbage(remap);
-    return r;
+    blocked_.swap(blocked);
   }
 
   // Forgets the pool (the mesh was changed outside apply_pooled()).
@@ -669,6 +776,7 @@ private:
   Base_complex_optimization_report& report_;
   std::vector<Pooled> pool_;
   std::vector<Helix_record> records_;
+  std::vector<char> blocked_; // vertices near this round's applied operators
   Patch_counter<Point> patch_counter_;
 };
 
@@ -836,15 +944,21 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
       report.output_q_helices = detection.helices.size();
       ++report.rounds;
       if(chosen != (std::numeric_limits<std::size_t>::max)()) {
-        const auto info = optimizer.pooled(chosen).e.info;
-        const auto op = optimizer.pooled(chosen).e.op;
-        const GP_execution_result r = optimizer.apply_pooled(pm, chosen);
-        if(!r)
+        if(!optimizer.apply_pooled(pm, chosen))
           break; // cannot differ from the trial; kept as a guard
-        ++report.operations;
-        patches = info.patches_after;
-        report.trajectory.push_back({report.operations, pm.number_of_faces(), patches});
-        visitor.on_operator_applied(op, info);
+        const GP_operator<Mesh> op = optimizer.pooled(chosen).e.op;
+        const Base_complex_optimization_candidate info = optimizer.pooled(chosen).e.info;
+        optimizer.collect_garbage(pm);
+        auto applied = [&](const GP_operator<Mesh>& o, const Base_complex_optimization_candidate& c) {
+          ++report.operations;
+          patches = c.patches_after;
+          report.trajectory.push_back({report.operations, pm.number_of_faces(), patches});
+          visitor.on_operator_applied(o, c);
+        };
+        applied(op, info);
+        // Large meshes: more operators this round, away from those applied (one helix
+        // detection and one smoothing for several operators).
+        optimizer.apply_disjoint(pm, patches, report.operations, max_ops, applied);
       } else {
         // Stuck: look for lossless operators through worse states to a better one.
         std::vector<typename Optimizer::Evaluated> path;
