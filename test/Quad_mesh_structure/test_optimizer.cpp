@@ -533,6 +533,33 @@ TEST(OptimizerStrongGuarantee, VisitorThrowRestoresMeshAndUserMap)
   }
 }
 
+// vertex_point_map: a run on the mesh's own points P+t equals a run whose user map holds P+t
+// while the mesh's own points are P; the own points come back untouched.
+TEST(OptimizerPointMap, UserPointMapIsReadAndWrittenOwnPointsKept)
+{
+  Mesh shifted, m;
+  QMS::make_quad_cube(8, shifted, 1);
+  QMS::make_quad_cube(8, m, 1);
+  const K::Vector_3 t(10., -3., 0.5);
+  for(auto v : shifted.vertices()) shifted.point(v) = shifted.point(v) + t;
+  auto user = m.add_property_map<Vertex_index, K::Point_3>("v:user_point").first;
+  std::vector<K::Point_3> own;
+  for(auto v : m.vertices()) { user[v] = m.point(v) + t; own.push_back(m.point(v)); }
+  const Report a = QMS::optimize_base_complex(shifted);
+  const Report b = QMS::optimize_base_complex(m, CGAL::parameters::vertex_point_map(user));
+  ASSERT_GE(a.operations, 1u);
+  EXPECT_EQ(a.operations, b.operations);
+  EXPECT_EQ(a.output.base_complex.number_of_patches, b.output.base_complex.number_of_patches);
+  std::ostringstream os;
+  CGAL::IO::write_OFF(os, m, CGAL::parameters::vertex_point_map(user).stream_precision(17));
+  EXPECT_TRUE(os.str() == off_string(shifted)) << "the user's map must hold what a run on those points gives";
+  std::sort(own.begin(), own.end());
+  for(auto v : m.vertices())
+    EXPECT_TRUE(std::binary_search(own.begin(), own.end(), m.point(v))) << "own point of " << v << " changed";
+  const bool left_behind = m.property_map<Vertex_index, K::Point_3>("v:qms_optimizer_own_point").second;
+  EXPECT_FALSE(left_behind);
+}
+
 TEST(OptimizerStrongGuarantee, NormalRunLeavesNoPropertyMapsBehind)
 {
   Mesh m;

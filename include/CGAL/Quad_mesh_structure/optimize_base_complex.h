@@ -809,6 +809,12 @@ private:
 /// Deterministic: the same input and seed give the same output.
 ///
 /// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the vertex positions the optimizer reads and writes (it works on
+///       `pm`'s own points in between, which it gives back unchanged)}
+///     \cgalParamType{a class model of `ReadWritePropertyMap` with `vertex_descriptor` as key and `Point` as value}
+///     \cgalParamDefault{`get(CGAL::vertex_point, pm)`}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{edge_is_feature_map}
 ///     \cgalParamDescription{feature edges: never shifted, two feature lines never merged,
 ///       feature vertices slide along their lines when smoothing; updated where edges are glued}
@@ -892,6 +898,21 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
                                         CGAL::Constant_property_map<Edge_index, bool>(false));
   auto user_constrained = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
                                            CGAL::Constant_property_map<Vertex_index, bool>(false));
+  // A user's vertex_point_map: the optimizer works on pm's own points, so the user's
+  // positions go in for the run (pm's own points are kept in a property that follows every
+  // operator) and the results go back to the user's map at the end.
+  constexpr bool user_points =
+    !CGAL::parameters::is_default_parameter<NamedParameters, CGAL::internal_np::vertex_point_t>::value;
+  auto user_vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                   get_property_map(CGAL::vertex_point, pm));
+  typename Mesh::template Property_map<Vertex_index, Point> own_points;
+  if(user_points) {
+    own_points = pm.template add_property_map<Vertex_index, Point>("v:qms_optimizer_own_point").first;
+    for(auto v : pm.vertices()) {
+      own_points[v] = pm.point(v);
+      pm.point(v) = get(user_vpm, v);
+    }
+  }
   const Mesh input_snapshot = pm;
   auto features = pm.template add_property_map<Edge_index, bool>("e:qms_optimizer_feature", false).first;
   auto constrained = pm.template add_property_map<Vertex_index, bool>("v:qms_optimizer_constrained", false).first;
@@ -900,6 +921,15 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
   auto remove_own_maps = [&]() {
     pm.remove_property_map(features);
     pm.remove_property_map(constrained);
+    if(user_points) { // results to the user's map (which may be pm's own points), own points back
+      std::vector<Point> result;
+      result.reserve(pm.number_of_vertices());
+      for(auto v : pm.vertices()) result.push_back(pm.point(v));
+      for(auto v : pm.vertices()) pm.point(v) = own_points[v];
+      pm.remove_property_map(own_points);
+      std::size_t i = 0;
+      for(auto v : pm.vertices()) put(user_vpm, v, result[i++]);
+    }
   };
 
   Base_complex_optimization_report report;
@@ -1022,8 +1052,8 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
     for(auto e : pm.edges())
       put(user_features, e, features[e]);
   } catch(...) {
-    internal::restore_in_place(pm, input_snapshot);
-    remove_own_maps();
+    internal::restore_in_place(pm, input_snapshot); // pm's points now hold the user's input positions
+    remove_own_maps();                              // and go back to where they came from
     throw;
   }
   remove_own_maps();
