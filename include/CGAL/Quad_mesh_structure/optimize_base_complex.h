@@ -507,6 +507,8 @@ public:
         pool_.push_back(std::move(p));
       }
     }
+    for(auto& rec : records_)
+      if(!rec.alive) std::vector<Halfedge_index>().swap(rec.halfedges); // stale numbering
     std::vector<Pooled> kept;
     for(auto& p : pool_)
       if(p.alive && records_[p.helix].alive) kept.push_back(std::move(p));
@@ -676,12 +678,15 @@ public:
   // removed halfedge are dropped, the others renumbered.
   void collect_garbage(Mesh& m)
   {
+    // Dead entries and records keep indices of an earlier numbering: never look them up.
     for(auto& p : pool_)
-      for(const auto& s : p.e.op.steps)
-        if(m.is_removed(s.halfedge)) { p.alive = false; break; }
+      if(p.alive)
+        for(const auto& s : p.e.op.steps)
+          if(m.is_removed(s.halfedge)) { p.alive = false; break; }
     for(auto& rec : records_)
-      for(auto h : rec.halfedges)
-        if(m.is_removed(h)) { rec.alive = false; break; }
+      if(rec.alive)
+        for(auto h : rec.halfedges)
+          if(m.is_removed(h)) { rec.alive = false; break; }
     // Inside the visitor the removal flags are already permuted: drop removed vertices first.
     for(std::size_t v = 0; v < blocked_.size(); ++v)
       if(blocked_[v] && m.is_removed(Vertex_index(typename Mesh::size_type(v)))) blocked_[v] = 0;
