@@ -292,19 +292,29 @@ public:
   // inside its bundle (the lines of all helices with this |pitch| and turn length), closed
   // by `finder`, with pitch-0 loops and the helices of two or more windings outside the
   // bundle protected.
-  std::vector<Helix_correction<Mesh> > corrections(GP_operator_finder<Mesh>& finder, const Mesh& m, const Lines& lines,
-                                                   const std::vector<Helix>& helices, const Helix& helix,
-                                                   const std::vector<char>& protected_loops, std::uint32_t seed)
+  // The bundle of `helix` (flags over faces) and the halfedges its corrections may not shift
+  // (flags over halfedges): pitch-0 loops and the helices of two or more windings outside it.
+  static void bundle_and_protection(const Mesh& m, const Lines& lines, const std::vector<Helix>& helices,
+                                    const Helix& helix, const std::vector<char>& protected_loops,
+                                    std::vector<char>& region, std::vector<char>& protect)
   {
-    std::vector<char> region(num_faces(m), 0);
+    region.assign(num_faces(m), 0);
     for(const auto& other : helices)
       if(std::abs(other.pitch) == std::abs(helix.pitch) && other.turn_length == helix.turn_length)
         for(auto h : lines.line(other.line).halfedges)
           region[m.face(h)] = 1;
-    std::vector<char> protect = protected_loops;
+    protect = protected_loops;
     for(const auto& other : helices)
       if(other.winding_number >= 2. && &other != &helix)
         internal::mark_side_halfedges(other, m, protect, &region);
+  }
+
+  std::vector<Helix_correction<Mesh> > corrections(GP_operator_finder<Mesh>& finder, const Mesh& m, const Lines& lines,
+                                                   const std::vector<Helix>& helices, const Helix& helix,
+                                                   const std::vector<char>& protected_loops, std::uint32_t seed)
+  {
+    std::vector<char> region, protect;
+    bundle_and_protection(m, lines, helices, helix, protected_loops, region, protect);
     CGAL::Real_timer timer;
     timer.start();
     auto out = q_helix_corrections(finder, m, helix, region, protect, settings_.columns_per_helix, seed);
@@ -519,15 +529,8 @@ public:
     auto refresh = [&](Pooled& p) {
       const std::size_t hi = records_[p.helix].current;
       if(protection[hi].empty()) {
-        std::vector<char> region(num_faces(m), 0);
-        for(const auto& other : helices)
-          if(std::abs(other.pitch) == std::abs(helices[hi].pitch) && other.turn_length == helices[hi].turn_length)
-            for(auto h : lines.line(other.line).halfedges)
-              region[m.face(h)] = 1;
-        protection[hi] = protected_loops;
-        for(const auto& other : helices)
-          if(other.winding_number >= 2. && &other != &helices[hi])
-            internal::mark_side_halfedges(other, m, protection[hi], &region);
+        std::vector<char> region;
+        bundle_and_protection(m, lines, helices, helices[hi], protected_loops, region, protection[hi]);
       }
       p.evaluated_at = operations;
       if(!finder) {
