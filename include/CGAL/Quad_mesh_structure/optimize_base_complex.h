@@ -89,18 +89,8 @@ struct Base_complex_optimization_report
 
 namespace internal {
 
-template <class Mesh>
-std::size_t count_patches(const Mesh& m)
-{
-  std::vector<char> sep(num_edges(m), 0);
-  std::vector<std::size_t> patch(num_faces(m), 0);
-  return compute_base_complex(m, boost::make_iterator_property_map(sep.begin(), get(CGAL::edge_index, m)),
-                              boost::make_iterator_property_map(patch.begin(), get(CGAL::face_index, m)))
-    .number_of_patches;
-}
-
-// count_patches() on flat index arrays reused across calls, for the many candidate
-// evaluations: the same cuts (separatrices and boundary, no features) and the same number,
+// The number of base-complex patches on flat index arrays reused across calls, for the many
+// candidate evaluations: the same cuts as compute_base_complex() (separatrices and boundary, no features) and the same number,
 // which does not depend on the order lines are traced or faces are flooded. `removed(x)`
 // names elements to skip besides garbage: after a trial execution the mesh still holds the
 // elements the operator disconnected, until commit.
@@ -288,10 +278,6 @@ public:
     return marks;
   }
 
-  // The GP-operators that remove one unit of pitch of `helix`: its correction columns
-  // inside its bundle (the lines of all helices with this |pitch| and turn length), closed
-  // by `finder`, with pitch-0 loops and the helices of two or more windings outside the
-  // bundle protected.
   // The bundle of `helix` (flags over faces) and the halfedges its corrections may not shift
   // (flags over halfedges): pitch-0 loops and the helices of two or more windings outside it.
   static void bundle_and_protection(const Mesh& m, const Lines& lines, const std::vector<Helix>& helices,
@@ -309,6 +295,10 @@ public:
         internal::mark_side_halfedges(other, m, protect, &region);
   }
 
+  // The GP-operators that remove one unit of pitch of `helix`: its correction columns
+  // inside its bundle (the lines of all helices with this |pitch| and turn length), closed
+  // by `finder`, with pitch-0 loops and the helices of two or more windings outside the
+  // bundle protected.
   std::vector<Helix_correction<Mesh> > corrections(GP_operator_finder<Mesh>& finder, const Mesh& m, const Lines& lines,
                                                    const std::vector<Helix>& helices, const Helix& helix,
                                                    const std::vector<char>& protected_loops, std::uint32_t seed)
@@ -479,7 +469,14 @@ public:
     std::map<std::vector<std::size_t>, std::size_t> known;
     for(std::size_t r = 0; r < records_.size(); ++r)
       if(records_[r].alive) { known.emplace(helix_key(records_[r].halfedges), r); records_[r].alive = false; }
-    std::unique_ptr<GP_operator_finder<Mesh> > finder;
+    std::unique_ptr<GP_operator_finder<Mesh> > finder; // built on first use
+    auto the_finder = [&]() -> GP_operator_finder<Mesh>& {
+      if(!finder) {
+        finder.reset(new GP_operator_finder<Mesh>(m, gp_parameters(m)));
+        finder->set_collapse_cost(settings_.collapse_cost);
+      }
+      return *finder;
+    };
     std::size_t searched = 0;
     for(std::size_t i = 0; i < helices.size(); ++i) {
       const Helix& helix = helices[i];
@@ -496,11 +493,7 @@ public:
       const std::size_t r = records_.size();
       records_.push_back(Helix_record{helix.dual_halfedges, true, i});
       visitor_.on_helix_selected(helix);
-      if(!finder) {
-        finder.reset(new GP_operator_finder<Mesh>(m, gp_parameters(m)));
-        finder->set_collapse_cost(settings_.collapse_cost);
-      }
-      auto found = corrections(*finder, m, lines, helices, helix, protected_loops, seed + std::uint32_t(r));
+      auto found = corrections(the_finder(), m, lines, helices, helix, protected_loops, seed + std::uint32_t(r));
       if(settings_.second_collapse_cost >= 0) {
         finder->set_collapse_cost(settings_.second_collapse_cost);
         for(auto& c : corrections(*finder, m, lines, helices, helix, protected_loops, seed + std::uint32_t(r)))
@@ -533,13 +526,9 @@ public:
         bundle_and_protection(m, lines, helices, helices[hi], protected_loops, region, protection[hi]);
       }
       p.evaluated_at = operations;
-      if(!finder) {
-        finder.reset(new GP_operator_finder<Mesh>(m, gp_parameters(m)));
-        finder->set_collapse_cost(settings_.collapse_cost);
-      }
       p.alive = !shifts_protected(p.e.op, protection[hi]) &&
                 m.number_of_faces() >= settings_.minimum_faces + p.e.op.predicted_removed_faces &&
-                evaluate(m, patches, p.e, false, *finder);
+                evaluate(m, patches, p.e, false, the_finder());
     };
     typedef std::pair<double, std::size_t> Key; // (score, -index as tie-break through greater index last)
     auto key = [&](std::size_t i) {
