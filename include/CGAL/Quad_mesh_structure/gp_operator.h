@@ -181,9 +181,12 @@ public:
 
   /// Makes the search prefer cycles with fewer collapse steps (fewer removed faces): each
   /// step into the collapse state costs `1 + c` instead of 1, and the cheapest cycle is found
-  /// with `boost::dijkstra_shortest_paths_no_color_map`. `c = 0` (the default) is the paper's
+  /// by Dijkstra's algorithm: `boost::breadth_first_visit` over a bucket queue for an integral
+  /// `c` up to 64, `boost::dijkstra_shortest_paths_no_color_map` otherwise. `c = 0` (the default) is the paper's
   /// breadth-first search for the shortest cycle.
   void set_collapse_cost(double c) { m_search->set_collapse_cost(c); }
+  /// The extra cost of a collapse step (see `set_collapse_cost()`).
+  double collapse_cost() const { return m_search->collapse_cost(); }
 
   /// Whether the static exclusions (features, frozen elements, direct singular merges,
   /// boundary) allow the graph vertex (`h`, `op`).

@@ -228,6 +228,13 @@ public:
     double face_weight = 0.;
     std::uint32_t seed = 0;
     std::size_t columns_per_helix = 6;
+    // A changed helix (one continuing a helix the last operator changed) keeps the still
+    // valid corrections of its predecessor and is searched with this many new columns.
+    // Measured on fertility, best point at >= 2387 quads, mean over seeds 1-5: 6 columns
+    // afresh 605 patches, 2 new columns 572 (both with BGL's heap Dijkstra), 625 with the
+    // bucket queue (other ties); the spread over seeds (437..742) exceeds these differences,
+    // the search time halves.
+    std::size_t changed_helix_columns = 2;
     std::size_t improving_helices_per_round = 10; // helices with an improving correction to compare
     std::size_t helices_per_round = 120;         // helices searched at most per round (cost bound)
     std::size_t lookahead_depth = 4;
@@ -301,18 +308,31 @@ public:
   // bundle protected.
   std::vector<Helix_correction<Mesh> > corrections(GP_operator_finder<Mesh>& finder, const Mesh& m, const Lines& lines,
                                                    const std::vector<Helix>& helices, const Helix& helix,
-                                                   const std::vector<char>& protected_loops, std::uint32_t seed)
+                                                   const std::vector<char>& protected_loops, std::uint32_t seed,
+                                                   std::size_t columns, const std::vector<double>& costs)
   {
     std::vector<char> region, protect;
     bundle_and_protection(m, lines, helices, helix, protected_loops, region, protect);
     CGAL::Real_timer timer;
     timer.start();
-    auto out = q_helix_corrections(finder, m, helix, region, protect, settings_.columns_per_helix, seed);
+    std::vector<std::vector<Helix_correction<Mesh> > > per_cost;
+    internal::q_helix_corrections_for_costs(finder, m, helix, region, protect, columns, seed, costs, per_cost);
     timer.stop();
     report_.seconds_search += timer.time();
-    if(out.empty())
-      ++report_.helices_without_operator;
+    std::vector<Helix_correction<Mesh> > out;
+    for(auto& v : per_cost) {
+      if(v.empty())
+        ++report_.helices_without_operator;
+      for(auto& c : v) out.push_back(std::move(c));
+    }
     return out;
+  }
+  // The collapse costs every column is closed with.
+  std::vector<double> closing_costs() const
+  {
+    std::vector<double> costs(1, settings_.collapse_cost);
+    if(settings_.second_collapse_cost >= 0) costs.push_back(settings_.second_collapse_cost);
+    return costs;
   }
 
   // Trial-executes `e.op` on `m` (`patches` patches) and fills in its figures and score;
@@ -385,7 +405,8 @@ public:
         break;
       if(!lossless)
         visitor_.on_helix_selected(helix);
-      auto found = corrections(finder, m, lines, helices, helix, protected_loops, round_seed);
+      auto found = corrections(finder, m, lines, helices, helix, protected_loops, round_seed, settings_.columns_per_helix,
+                               std::vector<double>(1, settings_.collapse_cost));
       bool improving = false;
       for(auto& c : found) {
         if(lossless && c.gp_operator.predicted_removed_faces != 0)
@@ -426,8 +447,11 @@ public:
   struct Helix_record
   {
     std::vector<Halfedge_index> halfedges; // the helix's dual halfedges, remapped on garbage collection
-    bool alive = true;
-    std::size_t current = 0;               // its index in this round's helices
+    bool alive = true;       // a helix of the latest detection
+    bool intact = true;      // no halfedge removed since that detection (it may match exactly)
+    bool searched = false;   // its corrections are in the pool
+    bool changed = false;    // it continues a helix of the previous detection
+    std::size_t current = 0; // its index in this round's helices
   };
 
   static std::vector<std::size_t> helix_key(const std::vector<Halfedge_index>& hs)
@@ -448,6 +472,68 @@ public:
     return false;
   }
 
+  // Matches this round's helices with the records of the previous detection. An unchanged
+  // helix keeps its record and its pool entries. A changed one (it shares dual halfedges
+  // with a previous helix that did not survive, its predecessor: the one it shares most
+  // with) gets a new record that takes over the predecessor's surviving pool entries (first
+  // successor in helix order) and is searched with fewer columns. A new one gets a new record.
+  void match_helices(const Mesh& m, const std::vector<Helix>& helices)
+  {
+    std::map<std::vector<std::size_t>, std::size_t> known;
+    std::vector<std::size_t> previous;
+    for(std::size_t r = 0; r < records_.size(); ++r)
+      if(records_[r].alive) {
+        previous.push_back(r);
+        if(records_[r].intact) known.emplace(helix_key(records_[r].halfedges), r);
+        records_[r].alive = false;
+      }
+    std::vector<std::size_t> unmatched;
+    for(std::size_t i = 0; i < helices.size(); ++i) {
+      auto it = known.find(helix_key(helices[i].dual_halfedges));
+      if(it != known.end()) {
+        records_[it->second].alive = true;
+        records_[it->second].current = i;
+      } else unmatched.push_back(i);
+    }
+    std::map<std::size_t, std::size_t> heir; // previous record -> the record taking its entries
+    if(!unmatched.empty()) {
+      const std::uint32_t none = (std::numeric_limits<std::uint32_t>::max)();
+      std::vector<std::uint32_t> owner(m.num_halfedges(), none);
+      for(std::size_t r : previous)
+        if(!records_[r].alive)
+          for(auto h : records_[r].halfedges)
+            if(owner[std::size_t(h)] == none) owner[std::size_t(h)] = std::uint32_t(r);
+      for(std::size_t i : unmatched) {
+        std::map<std::uint32_t, std::size_t> votes;
+        for(auto h : helices[i].dual_halfedges)
+          if(owner[std::size_t(h)] != none) ++votes[owner[std::size_t(h)]];
+        Helix_record rec;
+        std::size_t most = 0, predecessor = 0;
+        for(const auto& v : votes)
+          if(v.second > most) { most = v.second; predecessor = v.first; }
+        if(most > 0) {
+          rec.changed = true;
+          heir.emplace(predecessor, records_.size()); // no-op if an earlier successor took them
+        }
+        rec.halfedges = helices[i].dual_halfedges;
+        rec.current = i;
+        records_.push_back(std::move(rec));
+      }
+    }
+    for(auto& rec : records_)
+      if(!rec.alive) std::vector<Halfedge_index>().swap(rec.halfedges); // stale numbering
+      else rec.intact = true;
+    std::vector<Pooled> kept;
+    for(auto& p : pool_) {
+      if(p.alive && !records_[p.helix].alive) {
+        auto it = heir.find(p.helix);
+        if(it != heir.end()) p.helix = it->second;
+      }
+      if(p.alive && records_[p.helix].alive) kept.push_back(std::move(p));
+    }
+    pool_.swap(kept);
+  }
+
   // One round of the pooled greedy on `m` (`patches` patches, `operations` applied so far):
   // returns the pool index of the operator to apply, or `npos` when no candidate improves.
   std::size_t pooled_round(Mesh& m, std::size_t patches, std::size_t operations, std::uint32_t seed,
@@ -464,11 +550,8 @@ public:
     sort_helices(helices);
     visitor_.on_helices_detected(detection);
     const std::vector<char> protected_loops = loop_protection(m, detection);
+    match_helices(m, helices);
 
-    // Match this round's helices with the known ones; search the new ones.
-    std::map<std::vector<std::size_t>, std::size_t> known;
-    for(std::size_t r = 0; r < records_.size(); ++r)
-      if(records_[r].alive) { known.emplace(helix_key(records_[r].halfedges), r); records_[r].alive = false; }
     std::unique_ptr<GP_operator_finder<Mesh> > finder; // built on first use
     auto the_finder = [&]() -> GP_operator_finder<Mesh>& {
       if(!finder) {
@@ -477,29 +560,14 @@ public:
       }
       return *finder;
     };
-    std::size_t searched = 0;
-    for(std::size_t i = 0; i < helices.size(); ++i) {
-      const Helix& helix = helices[i];
-      auto it = known.find(helix_key(helix.dual_halfedges));
-      if(it != known.end()) {
-        records_[it->second].alive = true;
-        records_[it->second].current = i;
-        continue;
-      }
-      // Bounded work per round on large meshes: the helices beyond the bound (the least
-      // wound) are searched in a later round, if they still exist.
-      if(++searched > settings_.helices_per_round)
-        continue;
-      const std::size_t r = records_.size();
-      records_.push_back(Helix_record{helix.dual_halfedges, true, i});
+    auto search = [&](std::size_t r) {
+      Helix_record& rec = records_[r];
+      rec.searched = true;
+      const Helix& helix = helices[rec.current];
       visitor_.on_helix_selected(helix);
-      auto found = corrections(the_finder(), m, lines, helices, helix, protected_loops, seed + std::uint32_t(r));
-      if(settings_.second_collapse_cost >= 0) {
-        finder->set_collapse_cost(settings_.second_collapse_cost);
-        for(auto& c : corrections(*finder, m, lines, helices, helix, protected_loops, seed + std::uint32_t(r)))
-          found.push_back(std::move(c));
-        finder->set_collapse_cost(settings_.collapse_cost);
-      }
+      const std::size_t columns = rec.changed ? settings_.changed_helix_columns : settings_.columns_per_helix;
+      auto found = corrections(the_finder(), m, lines, helices, helix, protected_loops, seed + std::uint32_t(r),
+                               columns, closing_costs());
       for(auto& c : found) {
         Pooled p;
         p.e.op = std::move(c.gp_operator);
@@ -509,13 +577,16 @@ public:
         p.helix = r;
         pool_.push_back(std::move(p));
       }
-    }
-    for(auto& rec : records_)
-      if(!rec.alive) std::vector<Halfedge_index>().swap(rec.halfedges); // stale numbering
-    std::vector<Pooled> kept;
-    for(auto& p : pool_)
-      if(p.alive && records_[p.helix].alive) kept.push_back(std::move(p));
-    pool_.swap(kept);
+    };
+    // The helices not searched yet, most wound first. Bounded work per round on large
+    // meshes: the helices beyond the bound (the least wound) wait for a later round.
+    std::vector<std::size_t> pending;
+    for(std::size_t r = 0; r < records_.size(); ++r)
+      if(records_[r].alive && !records_[r].searched) pending.push_back(r);
+    std::sort(pending.begin(), pending.end(),
+              [&](std::size_t a, std::size_t b) { return records_[a].current < records_[b].current; });
+    for(std::size_t k = 0; k < pending.size() && k < settings_.helices_per_round; ++k)
+      search(pending[k]);
 
     // Lazy selection. Protections are those of the current helices.
     std::vector<std::vector<char> > protection(helices.size());
@@ -530,17 +601,17 @@ public:
                 m.number_of_faces() >= settings_.minimum_faces + p.e.op.predicted_removed_faces &&
                 evaluate(m, patches, p.e, false, the_finder());
     };
-    typedef std::pair<double, std::size_t> Key; // (score, -index as tie-break through greater index last)
+    typedef std::pair<double, std::size_t> Key; // (score, npos - index: lower index first)
     auto key = [&](std::size_t i) {
       const Pooled& p = pool_[i];
-      return Key(p.evaluated_at == npos ? std::numeric_limits<double>::infinity() : p.e.score, pool_.size() - i);
+      return Key(p.evaluated_at == npos ? std::numeric_limits<double>::infinity() : p.e.score, npos - i);
     };
     std::priority_queue<Key> heap;
     for(std::size_t i = 0; i < pool_.size(); ++i) heap.push(key(i));
     std::size_t chosen = npos;
     std::vector<std::size_t> evaluated;
     while(!heap.empty()) {
-      const std::size_t i = pool_.size() - heap.top().second;
+      const std::size_t i = npos - heap.top().second;
       heap.pop();
       Pooled& p = pool_[i];
       if(!p.alive) continue;
@@ -553,7 +624,9 @@ public:
       break;
     }
     if(chosen == npos) {
-      // Nothing current improves: refresh what is stale before giving up.
+      // Nothing current improves: search the helices left and refresh what is stale before giving up.
+      for(std::size_t r = 0; r < records_.size(); ++r)
+        if(records_[r].alive && !records_[r].searched) search(r);
       for(std::size_t i = 0; i < pool_.size(); ++i)
         if(pool_[i].alive && pool_[i].evaluated_at != operations) { refresh(pool_[i]); if(pool_[i].alive) evaluated.push_back(i); }
       for(std::size_t i = 0; i < pool_.size(); ++i)
@@ -676,9 +749,12 @@ public:
         for(const auto& s : p.e.op.steps)
           if(m.is_removed(s.halfedge)) { p.alive = false; break; }
     for(auto& rec : records_)
-      if(rec.alive)
-        for(auto h : rec.halfedges)
-          if(m.is_removed(h)) { rec.alive = false; break; }
+      if(rec.alive) { // removed halfedges are dropped: the rest still tells its successors
+        const std::size_t n = rec.halfedges.size();
+        rec.halfedges.erase(std::remove_if(rec.halfedges.begin(), rec.halfedges.end(),
+                                           [&](Halfedge_index h) { return m.is_removed(h); }), rec.halfedges.end());
+        if(rec.halfedges.size() != n) rec.intact = false;
+      }
     // Inside the visitor the removal flags are already permuted: drop removed vertices first.
     for(std::size_t v = 0; v < blocked_.size(); ++v)
       if(blocked_[v] && m.is_removed(Vertex_index(typename Mesh::size_type(v)))) blocked_[v] = 0;

@@ -126,29 +126,24 @@ void seeded_shuffle(std::vector<T>& v, std::uint32_t seed)
     std::swap(v[i - 1], v[std::size_t(rng() % i)]);
 }
 
-} // namespace internal
-
-/// \ingroup PkgQuadMeshStructureOptimizerRef
-/// Computes the ways to remove `helix` with GP-operators found by `finder` on the current
-/// mesh: for up to `maximum_number_of_columns` columns through faces of its first winding
-/// (in a seeded order), kept inside `region` (flags over face indices: the faces of the
-/// helix's dual line, see the header comment), and both shift directions, D extended to a
-/// GP-operator. Shifts on the
-/// halfedges flagged in `protected_halfedges` (indexed by halfedge index; may be empty) are
-/// never used: the optimizer protects pitch-0 loops and helices with two or more windings
-/// there. The mesh is unchanged.
+// q_helix_corrections() with every column closed once per collapse cost of `costs`
+// (GP_operator_finder::set_collapse_cost()): `out[k]` receives the corrections closed with
+// `costs[k]`, as q_helix_corrections() with that cost would; the columns and forbidden
+// shifts are computed once. The finder's cost is restored.
 template <class FaceGraph, class VertexPointMap, class Helix>
-std::vector<Helix_correction<FaceGraph> >
-q_helix_corrections(GP_operator_finder<FaceGraph, VertexPointMap>& finder, const FaceGraph& g,
-                    const Helix& helix, const std::vector<char>& region,
-                    const std::vector<char>& protected_halfedges,
-                    std::size_t maximum_number_of_columns = 8, std::uint32_t seed = 0)
+void q_helix_corrections_for_costs(GP_operator_finder<FaceGraph, VertexPointMap>& finder, const FaceGraph& g,
+                                   const Helix& helix, const std::vector<char>& region,
+                                   const std::vector<char>& protected_halfedges,
+                                   std::size_t maximum_number_of_columns, std::uint32_t seed,
+                                   const std::vector<double>& costs,
+                                   std::vector<std::vector<Helix_correction<FaceGraph> > >& out)
 {
   typedef typename boost::graph_traits<FaceGraph>::halfedge_descriptor halfedge_descriptor;
   typedef GP_operator_step<FaceGraph> Step;
-  std::vector<Helix_correction<FaceGraph> > out;
+  out.assign(costs.size(), std::vector<Helix_correction<FaceGraph> >());
   if(helix.dual_halfedges.empty())
-    return out;
+    return;
+  const double cost_before = finder.collapse_cost();
   std::vector<char> sides(num_halfedges(g), 0);
   internal::mark_side_halfedges(helix, g, sides);
 
@@ -204,21 +199,49 @@ q_helix_corrections(GP_operator_finder<FaceGraph, VertexPointMap>& finder, const
       }
     for(std::size_t k = col.first.size(); k-- > 0;) // in reverse: a halfedge may repeat
       in_column[get(CGAL::halfedge_index, g, col.first[k])] = saved_marks[k];
-    for(Atomic_operation shift : {Atomic_operation::shift_right, Atomic_operation::shift_left}) {
-      std::vector<Step> open_path;
-      for(auto h : col.first) open_path.push_back(Step{h, shift});
-      std::optional<GP_operator<FaceGraph> > op = finder.close(open_path, forbidden);
-      if(!op)
-        continue;
-      Helix_correction<FaceGraph> c;
-      c.column = col.first;
-      c.closed_column = col.second;
-      c.shift = shift;
-      c.gp_operator = *op;
-      out.push_back(std::move(c));
+    for(std::size_t k = 0; k < costs.size(); ++k) {
+      if(costs.size() > 1 || costs[k] != cost_before) finder.set_collapse_cost(costs[k]);
+      for(Atomic_operation shift : {Atomic_operation::shift_right, Atomic_operation::shift_left}) {
+        std::vector<Step> open_path;
+        for(auto h : col.first) open_path.push_back(Step{h, shift});
+        std::optional<GP_operator<FaceGraph> > op = finder.close(open_path, forbidden);
+        if(!op)
+          continue;
+        Helix_correction<FaceGraph> c;
+        c.column = col.first;
+        c.closed_column = col.second;
+        c.shift = shift;
+        c.gp_operator = *op;
+        out[k].push_back(std::move(c));
+      }
     }
   }
-  return out;
+  if(finder.collapse_cost() != cost_before) finder.set_collapse_cost(cost_before);
+}
+
+} // namespace internal
+
+/// \ingroup PkgQuadMeshStructureOptimizerRef
+/// Computes the ways to remove `helix` with GP-operators found by `finder` on the current
+/// mesh: for up to `maximum_number_of_columns` columns through faces of its first winding
+/// (in a seeded order), kept inside `region` (flags over face indices: the faces of the
+/// helix's dual line, see the header comment), and both shift directions, D extended to a
+/// GP-operator. Shifts on the
+/// halfedges flagged in `protected_halfedges` (indexed by halfedge index; may be empty) are
+/// never used: the optimizer protects pitch-0 loops and helices with two or more windings
+/// there. The mesh is unchanged.
+template <class FaceGraph, class VertexPointMap, class Helix>
+std::vector<Helix_correction<FaceGraph> >
+q_helix_corrections(GP_operator_finder<FaceGraph, VertexPointMap>& finder, const FaceGraph& g,
+                    const Helix& helix, const std::vector<char>& region,
+                    const std::vector<char>& protected_halfedges,
+                    std::size_t maximum_number_of_columns = 8, std::uint32_t seed = 0)
+{
+  std::vector<std::vector<Helix_correction<FaceGraph> > > out;
+  internal::q_helix_corrections_for_costs(finder, g, helix, region, protected_halfedges,
+                                          maximum_number_of_columns, seed,
+                                          std::vector<double>(1, finder.collapse_cost()), out);
+  return std::move(out.front());
 }
 
 /// \ingroup PkgQuadMeshStructureOptimizerRef

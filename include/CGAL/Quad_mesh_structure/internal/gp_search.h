@@ -222,7 +222,12 @@ public:
   /// Extra cost of a step into the collapse state (0: plain breadth-first search, shortest
   /// cycles). With a positive cost the search is BGL's Dijkstra over step weights
   /// 1 + cost * [collapse], so cycles that remove fewer faces are preferred.
-  void set_collapse_cost(double c) { m_collapse_cost = c; }
+  void set_collapse_cost(double c)
+  {
+    m_collapse_cost = c;
+    // Integral costs (up to 64) take the bucket queue, others BGL's Dijkstra.
+    m_icost = (c > 0 && c <= 64 && c == double(unsigned(c))) ? unsigned(c) : 0u;
+  }
   double collapse_cost() const { return m_collapse_cost; }
 
   // Dijkstra's early exit: the next vertex is no closer than the best way into the goal.
@@ -327,6 +332,140 @@ public:
     return true;
   }
 
+  // ---- Dijkstra as breadth_first_visit over a bucket queue (Dial's algorithm). The step
+  // weights are the integers 1 and 1 + collapse cost; BGL's Dijkstra is the same
+  // breadth_first_visit loop over a d-ary heap with decrease-key, which here cost twice as
+  // much as the plain breadth-first search. A vertex that gets closer is pushed again; the
+  // entry it leaves behind is skipped when met.
+  unsigned idistance(std::size_t v) const
+  {
+    return m_dist_stamp[v] == m_dist_epoch ? m_idist[v] : (std::numeric_limits<unsigned>::max)();
+  }
+  void set_idistance(std::size_t v, unsigned d)
+  {
+    if(m_dist_stamp[v] != m_dist_epoch) {
+      m_dist_stamp[v] = m_dist_epoch;
+      m_reached.push_back(v);
+    }
+    m_idist[v] = d;
+  }
+  unsigned step_weight(std::size_t target) const
+  {
+    return 1u + (Graph::operation(target) == Atomic_operation::collapse ? m_icost : 0u);
+  }
+  struct Bucket_buffer
+  {
+    typedef std::size_t value_type;
+    typedef std::size_t size_type;
+    Gp_search* s = nullptr;
+    const bool* done = nullptr;
+    mutable unsigned current = 0;  // the distance being settled
+    mutable std::size_t count = 0; // entries, stale ones included
+    std::vector<std::pair<std::size_t, unsigned> >& bucket(unsigned d) const { return s->m_buckets[d % s->m_buckets.size()]; }
+    void push(std::size_t v)
+    {
+      const unsigned d = s->idistance(v);
+      bucket(d).emplace_back(v, d);
+      ++count;
+    }
+    // Moves to the closest live entry (weights are below the number of buckets, so the
+    // bucket of `current` holds distance `current` only).
+    void settle() const
+    {
+      while(count > 0) {
+        auto& b = bucket(current);
+        if(b.empty()) { ++current; continue; }
+        if(s->idistance(b.back().first) == b.back().second) return;
+        b.pop_back();
+        --count;
+      }
+    }
+    std::size_t top() const { settle(); return bucket(current).back().first; }
+    void pop() { settle(); bucket(current).pop_back(); --count; }
+    bool empty() const { if(*done) return true; settle(); return count == 0; }
+    std::size_t size() const { return count; }
+  };
+  struct Bucket_visitor : public boost::default_bfs_visitor
+  {
+    Gp_search* s = nullptr;
+    Bucket_buffer* q = nullptr;
+    std::size_t goal = 0;
+    unsigned* best = nullptr;
+    std::size_t* last = nullptr;
+    bool* done = nullptr;
+    template <class G>
+    void examine_vertex(std::size_t u, const G&) const
+    {
+      if(s->idistance(u) >= *best) *done = true; // nothing closer is left: the way in is the cheapest
+    }
+    template <class E, class G>
+    void examine_edge(const E& e, const G&) const
+    {
+      if(*done || e.target != goal) return;
+      const unsigned d = s->idistance(e.source) + s->step_weight(e.target);
+      if(d < *best) { *best = d; *last = e.source; }
+    }
+    template <class E, class G>
+    void tree_edge(const E& e, const G&) const
+    {
+      s->set_idistance(e.target, s->idistance(e.source) + s->step_weight(e.target));
+      s->m_dpred[e.target] = e.source;
+    }
+    template <class E, class G>
+    void gray_target(const E& e, const G&) const
+    {
+      const unsigned d = s->idistance(e.source) + s->step_weight(e.target);
+      if(d < s->idistance(e.target)) {
+        s->set_idistance(e.target, d);
+        s->m_dpred[e.target] = e.source;
+        q->push(e.target);
+      }
+    }
+  };
+
+  bool bucket_cheapest_path(std::size_t src, std::size_t goal, std::vector<std::size_t>& path)
+  {
+    const std::size_t n = m_pred.size();
+    if(m_idist.size() != n) { m_idist.assign(n, 0u); m_dist_stamp.assign(n, 0); m_dpred.assign(n, 0); }
+    {
+      std::vector<unsigned>* arrays[] = {&m_dist_stamp};
+      m_dist_epoch = m_dist_epoch_counter.next(arrays, 1);
+    }
+    m_buckets.resize(m_icost + 2);
+    for(auto& b : m_buckets) b.clear();
+    m_reached.clear();
+    new_color_epoch();
+    unsigned best = (std::numeric_limits<unsigned>::max)();
+    std::size_t last = gp_npos;
+    bool done = false;
+    Bucket_buffer Q;
+    Q.s = this;
+    Q.done = &done;
+    Bucket_visitor vis;
+    vis.s = this;
+    vis.q = &Q;
+    vis.goal = goal;
+    vis.best = &best;
+    vis.last = &last;
+    vis.done = &done;
+    Color_map cm;
+    cm.s = this;
+    set_idistance(src, 0u);
+    m_dpred[src] = src;
+    const Filtered_graph fg = filtered_graph();
+    boost::breadth_first_visit(fg, src, Q, vis, cm);
+    m_last_visited = m_reached.size();
+    if(last == gp_npos) return false;
+    path.clear();
+    for(std::size_t v = last; v != src; v = m_dpred[v]) {
+      path.push_back(v);
+      if(path.size() > n || m_dpred[v] == v) return false;
+    }
+    path.push_back(src);
+    std::reverse(path.begin(), path.end());
+    return true;
+  }
+
   // The vertices the last failed search reached: none of them leads to the goal.
   const std::vector<std::size_t>& last_reached() const { return m_collapse_cost > 0 ? m_reached : m_queue; }
 
@@ -380,7 +519,7 @@ public:
       return false;
     }
     if(m_collapse_cost > 0)
-      return bgl_cheapest_path(src, goal, path);
+      return m_icost > 0 ? bucket_cheapest_path(src, goal, path) : bgl_cheapest_path(src, goal, path);
     new_color_epoch();
     m_queue.clear();
     bool done = false;
@@ -515,6 +654,9 @@ private:
   Epoch m_dist_epoch_counter;
   std::vector<std::size_t> m_reached;
   std::vector<std::size_t> m_dpred;
+  std::vector<unsigned> m_idist;
+  unsigned m_icost = 0;
+  std::vector<std::vector<std::pair<std::size_t, unsigned> > > m_buckets;
   std::vector<unsigned> m_forbid_stamp;
   std::vector<std::uint8_t> m_static_ok;
   std::vector<unsigned> m_fv_stamp, m_pe_stamp;
