@@ -251,6 +251,10 @@ public:
     // lost quality (helper's measurement on the earlier optimizer: best patch count at
     // >= 2387 quads 708 -> 742..884), while dragon (23157) needs it to finish.
     std::size_t several_operators_from_faces = 10000;
+    // On those meshes, at most this many new or changed helices are searched per round.
+    // Measured on dragon (23157 quads, 1079 helices): 120 -> 5380 quads / 1985 patches in
+    // 168 s, 40 -> 5041 / 1947 in 75 s, 20 -> 4521 / 1779 in 68 s, 10 -> 4184 / 1606 in 74 s.
+    std::size_t large_mesh_helices_per_round = 10;
   };
 
   Base_complex_optimizer(const Settings& s, Visitor& v, Base_complex_optimization_report& r)
@@ -585,7 +589,9 @@ public:
       if(records_[r].alive && !records_[r].searched) pending.push_back(r);
     std::sort(pending.begin(), pending.end(),
               [&](std::size_t a, std::size_t b) { return records_[a].current < records_[b].current; });
-    for(std::size_t k = 0; k < pending.size() && k < settings_.helices_per_round; ++k)
+    const std::size_t bound = m.number_of_faces() >= settings_.several_operators_from_faces
+                                ? settings_.large_mesh_helices_per_round : settings_.helices_per_round;
+    for(std::size_t k = 0; k < pending.size() && k < bound; ++k)
       search(pending[k]);
 
     // Lazy selection. Protections are those of the current helices.
@@ -672,6 +678,8 @@ public:
   // mesh it first flags the surroundings of the operator for apply_disjoint().
   GP_execution_result apply_pooled(Mesh& m, std::size_t i)
   {
+    touched_.resize(m.num_vertices(), 0);
+    block_around(m, pool_[i].e.op, touched_);
     blocked_.clear();
     if(m.number_of_faces() >= settings_.several_operators_from_faces) {
       blocked_.assign(m.num_vertices(), 0);
@@ -727,6 +735,7 @@ public:
       c.info.removed_faces = r.removed_faces;
       if(!is_improving(c)) continue;
       block_around(m, c.op, blocked_);
+      block_around(m, c.op, touched_);
       finder.reset(); // its tables describe the mesh before the operator
       if(!execute_gp_operator(m, c.op, gp_parameters(m))) continue; // as the trial: a guard
       pool_[i].alive = false;
@@ -758,7 +767,10 @@ public:
     // Inside the visitor the removal flags are already permuted: drop removed vertices first.
     for(std::size_t v = 0; v < blocked_.size(); ++v)
       if(blocked_[v] && m.is_removed(Vertex_index(typename Mesh::size_type(v)))) blocked_[v] = 0;
+    for(std::size_t v = 0; v < touched_.size(); ++v)
+      if(touched_[v] && m.is_removed(Vertex_index(typename Mesh::size_type(v)))) touched_[v] = 0;
     std::vector<char> blocked(blocked_.empty() ? 0 : m.number_of_vertices(), 0);
+    std::vector<char> touched(touched_.empty() ? 0 : m.number_of_vertices(), 0);
     auto remap = [&](const auto& vmap, const auto& hmap, const auto&) {
       for(auto& p : pool_)
         if(p.alive)
@@ -769,13 +781,38 @@ public:
       for(std::size_t v = 0; v < blocked_.size(); ++v)
         if(blocked_[v])
           blocked[std::size_t(vmap[Vertex_index(typename Mesh::size_type(v))])] = 1;
+      for(std::size_t v = 0; v < touched_.size(); ++v)
+        if(touched_[v])
+          touched[std::size_t(vmap[Vertex_index(typename Mesh::size_type(v))])] = 1;
     };
     m.collect_garbage(remap);
     blocked_.swap(blocked);
+    touched_.swap(touched);
+  }
+
+  // The vertices to smooth after a round: those of the faces around the operators applied
+  // since the last call, grown by `rings` rings of faces; empty (meaning: all) if the
+  // mesh was changed outside apply_pooled() and apply_disjoint(). Forgets them.
+  std::vector<char> take_smoothing_region(const Mesh& m, std::size_t rings)
+  {
+    std::vector<char> region;
+    region.swap(touched_);
+    if(region.empty() || whole_mesh_changed_) { whole_mesh_changed_ = false; return std::vector<char>(); }
+    region.resize(m.num_vertices(), 0);
+    for(std::size_t k = 0; k < rings; ++k) {
+      std::vector<char> grown = region;
+      for(auto v : m.vertices())
+        if(region[std::size_t(v)])
+          for(auto f : faces_around_target(m.halfedge(v), m))
+            if(f != Mesh::null_face())
+              for(auto w : vertices_around_face(m.halfedge(f), m)) grown[std::size_t(w)] = 1;
+      region.swap(grown);
+    }
+    return region;
   }
 
   // Forgets the pool (the mesh was changed outside apply_pooled()).
-  void clear_pool() { pool_.clear(); records_.clear(); }
+  void clear_pool() { pool_.clear(); records_.clear(); touched_.clear(); whole_mesh_changed_ = true; }
 
   // An operator worth applying: fewer patches, and more than `face_weight` patches gained
   // per quad removed.
@@ -850,6 +887,8 @@ private:
   std::vector<Pooled> pool_;
   std::vector<Helix_record> records_;
   std::vector<char> blocked_; // vertices near this round's applied operators
+  std::vector<char> touched_; // vertices near the operators applied since the last smoothing
+  bool whole_mesh_changed_ = false;
   Patch_counter<Point> patch_counter_;
 };
 
@@ -858,10 +897,12 @@ private:
 /// \ingroup PkgQuadMeshStructureOptimizerRef
 /// Optimizes the base complex of the all-quad mesh `pm` without changing its singularities
 /// (Section 3 of the paper, with trial evaluation). Each round detects the minimal
-/// q-helices and, for every helix not seen in an earlier round, computes its GP-operator
-/// corrections (`q_helix_corrections()`: columns across the helix bundle, both shift
-/// directions, each column closed twice: by the cheapest cycle with collapse steps costing 3
-/// and by the paper's shortest cycle). Pitch-0 quad loops are protected (no shift of an edge
+/// q-helices and, for every helix not seen in an earlier round (at most 120, or 10 on meshes
+/// of 10,000 quads or more), computes its GP-operator corrections (`q_helix_corrections()`:
+/// columns across the helix bundle, both shift directions, each column closed twice: by the
+/// cheapest cycle with collapse steps costing 3 and by the paper's shortest cycle); a helix
+/// that continues one the last operators changed keeps that helix's surviving corrections
+/// and gets 2 new columns instead of 6. Pitch-0 quad loops are protected (no shift of an edge
 /// beside them), as are helices with at least two windings outside the bundle being
 /// repaired. The corrections of all helices form a pool kept across rounds (an operator
 /// changes the mesh only along its path; operators that lost an edge are dropped). Each
@@ -870,8 +911,9 @@ private:
 /// until the best candidate is current. It is applied if it improves (gains more than
 /// `face_loss_weight` patches per removed quad). When nothing improves, a bounded
 /// depth-first look-ahead over lossless operators (shift rings, worse states allowed)
-/// searches for a better state: the cubes with a shifted band need it. After every
-/// operator the mesh is relaxed tangentially (projected onto the input surface). The mesh
+/// searches for a better state: the cubes with a shifted band need it. After every round
+/// the surroundings of its operators are relaxed tangentially (projected onto the input
+/// surface); the returned mesh is relaxed everywhere. The mesh
 /// with the fewest patches seen is returned.
 ///
 /// The returned mesh is a valid all-quad `Surface_mesh` with the same Euler characteristic
@@ -905,8 +947,8 @@ private:
 ///     \cgalParamDefault{`false`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{number_of_smoothing_iterations}
-///     \cgalParamDescription{tangential relaxation sweeps after each operator (the final
-///       mesh gets twice as many)}
+///     \cgalParamDescription{tangential relaxation sweeps after each round, around its
+///       operators (the final mesh gets twice as many, everywhere)}
 ///     \cgalParamType{unsigned int}
 ///     \cgalParamDefault{`2`}
 ///   \cgalParamNEnd
@@ -1085,10 +1127,16 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
         (void)found;
       }
       timer.reset(); timer.start();
-      if(smoothing > 0)
-        smooth_tangentially(pm, reference, parameters::edge_is_feature_map(features,
-                              CGAL::parameters::vertex_is_constrained_map(constrained)
-                                .number_of_iterations(smoothing)));
+      {
+        // Only around the operators of this round (the rest of the mesh did not change;
+        // nothing combinatorial depends on the positions); the final pass smooths everything.
+        const std::vector<char> region = optimizer.take_smoothing_region(pm, 2);
+        if(smoothing > 0)
+          internal::smooth_tangentially_some(pm, reference, parameters::edge_is_feature_map(features,
+                                               CGAL::parameters::vertex_is_constrained_map(constrained)
+                                                 .number_of_iterations(smoothing)),
+                                             region.empty() ? nullptr : &region);
+      }
       timer.stop();
       report.seconds_smoothing += timer.time();
       if(patches < best_patches) {

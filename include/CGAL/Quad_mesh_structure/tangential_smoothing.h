@@ -141,6 +141,52 @@ double worst_incident_jacobian(typename boost::graph_traits<FaceGraph>::vertex_d
   return w;
 }
 
+// smooth_tangentially() on the vertices flagged in `only` (by vertex index; all if null).
+template <class PolygonMesh, class Point, class NamedParameters>
+void smooth_tangentially_some(PolygonMesh& pm, const Smoothing_reference<Point>& reference,
+                              const NamedParameters& np, const std::vector<char>* only)
+{
+  typedef boost::graph_traits<PolygonMesh> GT;
+  typedef typename GT::vertex_descriptor vertex_descriptor;
+  typedef typename CGAL::Kernel_traits<Point>::Kernel::Vector_3 Vector;
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const unsigned int iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 5u);
+  auto efm = internal::smoothing_feature_map<PolygonMesh>(np);
+  auto vpm = get(CGAL::vertex_point, pm);
+  const auto roles = internal::smoothing_roles(pm, efm, internal::smoothing_constrained_map<PolygonMesh>(np));
+  std::vector<vertex_descriptor> nbrs;
+  for(unsigned int it = 0; it < iterations; ++it) {
+    for(vertex_descriptor v : vertices(pm)) {
+      const std::size_t vi = get(CGAL::vertex_index, pm, v);
+      if(only && (vi >= only->size() || !(*only)[vi]))
+        continue;
+      const internal::Smoothing_role r = roles[vi];
+      if(r == internal::Smoothing_role::fixed)
+        continue;
+      internal::smoothing_neighbours(v, r, pm, efm, nbrs);
+      if(nbrs.empty())
+        continue;
+      const Point p = get(vpm, v);
+      Vector d(0, 0, 0);
+      for(vertex_descriptor w : nbrs)
+        d = d + (get(vpm, w) - p);
+      d = d / double(nbrs.size()) * 0.5;
+      Point q;
+      if(r == internal::Smoothing_role::surface) {
+        const Vector n = CGAL::Polygon_mesh_processing::compute_vertex_normal(v, pm);
+        q = reference.project_to_surface(p + (d - (d * n) * n));
+      } else {
+        q = reference.project_to_features(p + d);
+      }
+      const double before = internal::worst_incident_jacobian(v, pm);
+      put(vpm, v, q);
+      if(internal::worst_incident_jacobian(v, pm) < (std::min)(before, 0.05))
+        put(vpm, v, p);
+    }
+  }
+}
+
 } // namespace internal
 
 /// \ingroup PkgQuadMeshStructureSmoothingRef
@@ -173,42 +219,7 @@ template <class PolygonMesh, class Point, class NamedParameters = parameters::De
 void smooth_tangentially(PolygonMesh& pm, const Smoothing_reference<Point>& reference,
                          const NamedParameters& np = parameters::default_values())
 {
-  typedef boost::graph_traits<PolygonMesh> GT;
-  typedef typename GT::vertex_descriptor vertex_descriptor;
-  typedef typename CGAL::Kernel_traits<Point>::Kernel::Vector_3 Vector;
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  const unsigned int iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 5u);
-  auto efm = internal::smoothing_feature_map<PolygonMesh>(np);
-  auto vpm = get(CGAL::vertex_point, pm);
-  const auto roles = internal::smoothing_roles(pm, efm, internal::smoothing_constrained_map<PolygonMesh>(np));
-  std::vector<vertex_descriptor> nbrs;
-  for(unsigned int it = 0; it < iterations; ++it) {
-    for(vertex_descriptor v : vertices(pm)) {
-      const internal::Smoothing_role r = roles[get(CGAL::vertex_index, pm, v)];
-      if(r == internal::Smoothing_role::fixed)
-        continue;
-      internal::smoothing_neighbours(v, r, pm, efm, nbrs);
-      if(nbrs.empty())
-        continue;
-      const Point p = get(vpm, v);
-      Vector d(0, 0, 0);
-      for(vertex_descriptor w : nbrs)
-        d = d + (get(vpm, w) - p);
-      d = d / double(nbrs.size()) * 0.5;
-      Point q;
-      if(r == internal::Smoothing_role::surface) {
-        const Vector n = CGAL::Polygon_mesh_processing::compute_vertex_normal(v, pm);
-        q = reference.project_to_surface(p + (d - (d * n) * n));
-      } else {
-        q = reference.project_to_features(p + d);
-      }
-      const double before = internal::worst_incident_jacobian(v, pm);
-      put(vpm, v, q);
-      if(internal::worst_incident_jacobian(v, pm) < (std::min)(before, 0.05))
-        put(vpm, v, p);
-    }
-  }
+  internal::smooth_tangentially_some(pm, reference, np, nullptr);
 }
 
 /// \ingroup PkgQuadMeshStructureSmoothingRef
