@@ -455,6 +455,7 @@ public:
     bool intact = true;      // no halfedge removed since that detection (it may match exactly)
     bool searched = false;   // its corrections are in the pool
     bool changed = false;    // it continues a helix of the previous detection
+    bool deepened = false;   // searched again with all columns (see pooled_round())
     std::size_t current = 0; // its index in this round's helices
   };
 
@@ -566,11 +567,13 @@ public:
     };
     auto search = [&](std::size_t r) {
       Helix_record& rec = records_[r];
+      const bool deepen = rec.searched; // a changed helix, searched again with all columns
       rec.searched = true;
       const Helix& helix = helices[rec.current];
       visitor_.on_helix_selected(helix);
-      const std::size_t columns = rec.changed ? settings_.changed_helix_columns : settings_.columns_per_helix;
-      auto found = corrections(the_finder(), m, lines, helices, helix, protected_loops, seed + std::uint32_t(r),
+      const std::size_t columns = rec.changed && !deepen ? settings_.changed_helix_columns : settings_.columns_per_helix;
+      const std::uint32_t column_seed = seed + std::uint32_t(r) + (deepen ? 0x9e3779b9u : 0u);
+      auto found = corrections(the_finder(), m, lines, helices, helix, protected_loops, column_seed,
                                columns, closing_costs());
       for(auto& c : found) {
         Pooled p;
@@ -630,9 +633,13 @@ public:
       break;
     }
     if(chosen == npos) {
-      // Nothing current improves: search the helices left and refresh what is stale before giving up.
+      // Nothing current improves: search the helices left, the changed ones again with all
+      // columns, and refresh what is stale before giving up.
       for(std::size_t r = 0; r < records_.size(); ++r)
-        if(records_[r].alive && !records_[r].searched) search(r);
+        if(records_[r].alive && (!records_[r].searched || (records_[r].changed && !records_[r].deepened))) {
+          if(records_[r].searched) records_[r].deepened = true;
+          search(r);
+        }
       for(std::size_t i = 0; i < pool_.size(); ++i)
         if(pool_[i].alive && pool_[i].evaluated_at != operations) { refresh(pool_[i]); if(pool_[i].alive) evaluated.push_back(i); }
       for(std::size_t i = 0; i < pool_.size(); ++i)
