@@ -231,7 +231,7 @@ public:
     // A changed helix (one continuing a helix the last operator changed) keeps the still
     // valid corrections of its predecessor and is searched with this many new columns.
     // Measured on fertility, best point at >= 2387 quads, mean over seeds 1-5: 6 columns
-    // afresh 605 patches, 2 new columns 572 (both with BGL's heap Dijkstra), 625 with the
+    // afresh 605 patches, 2 new columns 572 (both with BGL's heap Dijkstra), 622 with the
     // bucket queue (other ties); the spread over seeds (437..742) exceeds these differences,
     // the search time halves.
     std::size_t changed_helix_columns = 2;
@@ -241,7 +241,7 @@ public:
     std::size_t lookahead_nodes = 40;
     // Every column is closed twice: preferring fewer collapses (cost 2, see
     // GP_operator_finder::set_collapse_cost()) and by the paper's shortest cycle (cost 0).
-    // Measured on fertility: the union reaches 2397 quads / 485 patches at >= 2387 quads,
+    // Measured on fertility at 974b7a2: the union reaches 2397 quads / 485 patches at >= 2387 quads,
     // cost 2 alone 2408 / 525, cost 0 alone (without the pool) 2396 / 679.
     double collapse_cost = 2;
     double second_collapse_cost = 0; // < 0: no second search
