@@ -404,8 +404,10 @@ public:
     GP_operator_finder<Mesh> finder(m, gp_parameters(m));
     finder.set_collapse_cost(settings_.collapse_cost);
     std::size_t tried = 0;
+    const std::size_t bound = m.number_of_faces() >= settings_.several_operators_from_faces
+                                ? settings_.large_mesh_helices_per_round : settings_.helices_per_round;
     for(const auto& helix : helices) {
-      if(++tried > settings_.helices_per_round)
+      if(++tried > bound)
         break;
       if(!lossless)
         visitor_.on_helix_selected(helix);
@@ -634,9 +636,12 @@ public:
     }
     if(chosen == npos) {
       // Nothing current improves: search the helices left, the changed ones again with all
-      // columns, and refresh what is stale before giving up.
+      // columns (not on large meshes: there it cost dragon 30 % more time for a result no
+      // better), and refresh what is stale
+      // before giving up.
+      const bool deepen = m.number_of_faces() < settings_.several_operators_from_faces;
       for(std::size_t r = 0; r < records_.size(); ++r)
-        if(records_[r].alive && (!records_[r].searched || (records_[r].changed && !records_[r].deepened))) {
+        if(records_[r].alive && (!records_[r].searched || (deepen && records_[r].changed && !records_[r].deepened))) {
           if(records_[r].searched) records_[r].deepened = true;
           search(r);
         }
