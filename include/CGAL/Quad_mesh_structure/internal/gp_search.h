@@ -321,11 +321,16 @@ public:
         (std::numeric_limits<double>::max)(), 0., vis);
     } catch(const Dijkstra_done&) {}
     m_last_visited = m_reached.size();
-    if(last == gp_npos) return false;
+    return last != gp_npos && reconstruct_cheapest(src, last, path);
+  }
+
+  // src .. last along the Dijkstra predecessors (both variants record them in m_dpred).
+  bool reconstruct_cheapest(std::size_t src, std::size_t last, std::vector<std::size_t>& path) const
+  {
     path.clear();
     for(std::size_t v = last; v != src; v = m_dpred[v]) {
       path.push_back(v);
-      if(path.size() > n || m_dpred[v] == v) return false;
+      if(path.size() > m_dpred.size() || m_dpred[v] == v) return false; // corrupt chain: cannot happen
     }
     path.push_back(src);
     std::reverse(path.begin(), path.end());
@@ -455,15 +460,7 @@ public:
     const Filtered_graph fg = filtered_graph();
     boost::breadth_first_visit(fg, src, Q, vis, cm);
     m_last_visited = m_reached.size();
-    if(last == gp_npos) return false;
-    path.clear();
-    for(std::size_t v = last; v != src; v = m_dpred[v]) {
-      path.push_back(v);
-      if(path.size() > n || m_dpred[v] == v) return false;
-    }
-    path.push_back(src);
-    std::reverse(path.begin(), path.end());
-    return true;
+    return last != gp_npos && reconstruct_cheapest(src, last, path);
   }
 
   // The vertices the last failed search reached: none of them leads to the goal.
