@@ -2,8 +2,11 @@
 // boost::filtered_graph), a hand-rolled BFS over the same filtered graph for comparison,
 // and the post-evaluation of a cycle (the paper's face-visit rule with its two exceptions).
 //
-// Every per-search array is epoch-stamped: starting a search costs O(1) and a search costs
-// what it visits, whatever the mesh size.
+// Every per-search record is epoch-stamped: starting a search costs O(1) and a search costs
+// what it visits, whatever the mesh size. What a search reads and writes of a graph vertex
+// (colour, distance, predecessor, exclusion) is one 16-byte record: one cache line per
+// vertex met instead of five arrays (on the 92,628-quad dragon a search ran at 92 ns per
+// vertex, nearly all of it memory stalls).
 #ifndef CGAL_QUAD_MESH_STRUCTURE_INTERNAL_GP_SEARCH_H
 #define CGAL_QUAD_MESH_STRUCTURE_INTERNAL_GP_SEARCH_H
 
@@ -53,9 +56,39 @@ public:
   };
   typedef boost::filtered_graph<Graph, Keep_transition, Keep_vertex> Filtered_graph;
 
+  // ---- Per-vertex search record. `stamp` tells whether the other search fields belong to
+  // the current search (m_epoch); `dc` packs distance << 3 | colour (boost's colours fit in
+  // 3 bits); `forbid` is the exclusion stamp (see keep_vertex()).
+  struct Vstate
+  {
+    std::uint32_t stamp = 0;
+    std::uint32_t dc = 0;
+    std::uint32_t pred = 0;
+    std::uint32_t forbid = 0;
+  };
+  static constexpr std::uint32_t no_distance = (1u << 29) - 1;
+  Vstate& touch(std::size_t v)
+  {
+    Vstate& r = m_vs[v];
+    if(r.stamp != m_epoch) {
+      r.stamp = m_epoch;
+      r.dc = (no_distance << 3) | unsigned(boost::white_color);
+      m_reached.push_back(v);
+    }
+    return r;
+  }
+  boost::default_color_type color(std::size_t v) const
+  {
+    const Vstate& r = m_vs[v];
+    return r.stamp == m_epoch ? boost::default_color_type(r.dc & 7u) : boost::white_color;
+  }
+  void set_color(std::size_t v, boost::default_color_type c)
+  {
+    Vstate& r = touch(v);
+    r.dc = (r.dc & ~7u) | unsigned(c);
+  }
+
   // ---- BFS plumbing
-  // Colour and epoch share one word per vertex (epoch << 3 | colour): one memory access per
-  // lookup, and a new search invalidates all colours by bumping the epoch.
   struct Color_map
   {
     typedef std::size_t key_type;
@@ -63,15 +96,19 @@ public:
     typedef value_type reference;
     typedef boost::read_write_property_map_tag category;
     Gp_search* s = nullptr;
-    friend value_type get(const Color_map& m, std::size_t v)
-    {
-      const unsigned x = m.s->m_color[v];
-      return (x >> 3) == m.s->m_color_epoch ? value_type(x & 7u) : boost::white_color;
-    }
-    friend void put(const Color_map& m, std::size_t v, value_type c)
-    {
-      m.s->m_color[v] = (m.s->m_color_epoch << 3) | unsigned(c);
-    }
+    friend value_type get(const Color_map& m, std::size_t v) { return m.s->color(v); }
+    friend void put(const Color_map& m, std::size_t v, value_type c) { m.s->set_color(v, c); }
+  };
+  // Predecessors (Dijkstra's predecessor map) in the records.
+  struct Pred_map
+  {
+    typedef std::size_t key_type;
+    typedef std::size_t value_type;
+    typedef value_type reference;
+    typedef boost::read_write_property_map_tag category;
+    Gp_search* s = nullptr;
+    friend value_type get(const Pred_map& m, std::size_t v) { return m.s->m_vs[v].pred; }
+    friend void put(const Pred_map& m, std::size_t v, value_type p) { m.s->touch(v).pred = std::uint32_t(p); }
   };
   // A FIFO over a reused vector whose empty() turns true once the goal is found: the
   // early exit of breadth_first_visit without exceptions.
@@ -92,7 +129,7 @@ public:
   struct Visitor : public boost::default_bfs_visitor
   {
     std::size_t goal = 0;
-    std::uint32_t* pred = nullptr;
+    Gp_search* s = nullptr;
     std::size_t* last = nullptr;
     bool* done = nullptr;
     template <class E, class G>
@@ -101,7 +138,7 @@ public:
       if(!*done && e.target == goal) { *last = e.source; *done = true; }
     }
     template <class E, class G>
-    void tree_edge(const E& e, const G&) const { pred[e.target] = std::uint32_t(e.source); }
+    void tree_edge(const E& e, const G&) const { s->touch(e.target).pred = std::uint32_t(e.source); }
   };
 
   explicit Gp_search(const Context& c) : m_c(c)
@@ -111,10 +148,8 @@ public:
     BOOST_CONCEPT_ASSERT((boost::IncidenceGraphConcept<Filtered_graph>));
     BOOST_CONCEPT_ASSERT((boost::ReadWritePropertyMapConcept<Color_map, std::size_t>));
     const std::size_t nvert = c.smg.number_of_graph_vertices();
-    m_color.assign(nvert, 0);
+    m_vs.assign(nvert, Vstate());
     m_back_stamp.assign(nvert, 0);
-    m_pred.assign(nvert, gp_npos32);
-    m_forbid_stamp.assign(nvert, 0);
     m_static_ok.assign(nvert, 0);
     for(std::size_t v = 0; v < nvert; ++v)
       m_static_ok[v] = statically_allowed(v) ? 1 : 0;
@@ -160,7 +195,7 @@ public:
   }
 
   // One load: stamps of earlier calls are below the current epoch, static exclusions above.
-  bool keep_vertex(std::size_t v) const { return m_forbid_stamp[v] < m_forbid_epoch; }
+  bool keep_vertex(std::size_t v) const { return m_vs[v].forbid < m_forbid_epoch; }
 
   // Blocks the transitions that pass through a face the prefix already visited, unless it
   // is the second pass the paper allows (straight, orthogonal to a first straight collapse
@@ -185,12 +220,13 @@ public:
   // ---- search state management
   void new_call()
   {
-    std::vector<unsigned>* arrays[] = {&m_forbid_stamp};
-    m_forbid_epoch = m_forbid_epoch_counter.next(arrays, 1);
-    if(m_forbid_epoch == 1) // the stamps were cleared when the epoch wrapped around
+    if(++m_forbid_epoch == static_exclusion) { // wrapped around: clear once every 2^32 calls
+      for(Vstate& r : m_vs) r.forbid = 0;
+      m_forbid_epoch = 1;
       mark_static_exclusions();
+    }
   }
-  void forbid(std::size_t v) { if(m_forbid_stamp[v] != static_exclusion) m_forbid_stamp[v] = m_forbid_epoch; }
+  void forbid(std::size_t v) { if(m_vs[v].forbid != static_exclusion) m_vs[v].forbid = m_forbid_epoch; }
 
   // The faces visited by the prefix v_0..v_k: visit i is the transition v_i -> v_{i+1}
   // through face(opposite(h_i)).
@@ -269,7 +305,7 @@ public:
   // reaches instead of an initialisation over the whole graph; reached vertices are listed.
   double distance(std::size_t v) const
   {
-    return m_dist_stamp[v] == m_dist_epoch ? m_dist[v] : (std::numeric_limits<double>::max)();
+    return m_vs[v].stamp == m_epoch ? m_dist[v] : (std::numeric_limits<double>::max)();
   }
   struct Dist_map
   {
@@ -283,23 +319,15 @@ public:
   };
   void set_distance(std::size_t v, double d)
   {
-    if(m_dist_stamp[v] != m_dist_epoch) {
-      m_dist_stamp[v] = m_dist_epoch;
-      m_reached.push_back(v);
-    }
+    touch(v);
     m_dist[v] = d;
   }
 
   bool bgl_cheapest_path(std::size_t src, std::size_t goal, std::vector<std::size_t>& path)
   {
     const Filtered_graph fg = filtered_graph();
-    const std::size_t n = m_pred.size();
-    if(m_dist.size() != n) { m_dist.assign(n, 0.); m_dist_stamp.assign(n, 0); m_dpred.assign(n, 0); }
-    {
-      std::vector<unsigned>* arrays[] = {&m_dist_stamp};
-      m_dist_epoch = m_dist_epoch_counter.next(arrays, 1);
-    }
-    m_reached.clear();
+    if(m_dist.size() != m_vs.size()) m_dist.assign(m_vs.size(), 0.);
+    new_search_epoch();
     double best = (std::numeric_limits<double>::max)();
     std::size_t last = gp_npos;
     Dijkstra_visitor vis;
@@ -312,7 +340,8 @@ public:
     w.collapse_cost = m_collapse_cost;
     Dist_map dm;
     dm.s = this;
-    auto pm = boost::make_iterator_property_map(m_dpred.begin(), boost::typed_identity_property_map<std::size_t>());
+    Pred_map pm;
+    pm.s = this;
     put(dm, src, 0.);
     put(pm, src, src);
     try {
@@ -324,13 +353,13 @@ public:
     return last != gp_npos && reconstruct_cheapest(src, last, path);
   }
 
-  // src .. last along the Dijkstra predecessors (both variants record them in m_dpred).
+  // src .. last along the Dijkstra predecessors (both variants record them in the Vstate records).
   bool reconstruct_cheapest(std::size_t src, std::size_t last, std::vector<std::size_t>& path) const
   {
     path.clear();
-    for(std::size_t v = last; v != src; v = m_dpred[v]) {
+    for(std::size_t v = last; v != src; v = m_vs[v].pred) {
       path.push_back(v);
-      if(path.size() > m_dpred.size() || m_dpred[v] == v) return false; // corrupt chain: cannot happen
+      if(path.size() > m_reached.size() || m_vs[v].pred == v) return false; // corrupt chain: cannot happen
     }
     path.push_back(src);
     std::reverse(path.begin(), path.end());
@@ -344,15 +373,13 @@ public:
   // entry it leaves behind is skipped when met.
   unsigned idistance(std::size_t v) const
   {
-    return m_dist_stamp[v] == m_dist_epoch ? m_idist[v] : (std::numeric_limits<unsigned>::max)();
+    const Vstate& r = m_vs[v];
+    return r.stamp == m_epoch ? (r.dc >> 3) : no_distance;
   }
   void set_idistance(std::size_t v, unsigned d)
   {
-    if(m_dist_stamp[v] != m_dist_epoch) {
-      m_dist_stamp[v] = m_dist_epoch;
-      m_reached.push_back(v);
-    }
-    m_idist[v] = d;
+    Vstate& r = touch(v);
+    r.dc = (d << 3) | (r.dc & 7u);
   }
   unsigned step_weight(std::size_t target) const
   {
@@ -414,7 +441,7 @@ public:
     void tree_edge(const E& e, const G&) const
     {
       s->set_idistance(e.target, s->idistance(e.source) + s->step_weight(e.target));
-      s->m_dpred[e.target] = e.source;
+      s->m_vs[e.target].pred = std::uint32_t(e.source);
     }
     template <class E, class G>
     void gray_target(const E& e, const G&) const
@@ -422,7 +449,7 @@ public:
       const unsigned d = s->idistance(e.source) + s->step_weight(e.target);
       if(d < s->idistance(e.target)) {
         s->set_idistance(e.target, d);
-        s->m_dpred[e.target] = e.source;
+        s->m_vs[e.target].pred = std::uint32_t(e.source);
         q->push(e.target);
       }
     }
@@ -430,16 +457,9 @@ public:
 
   bool bucket_cheapest_path(std::size_t src, std::size_t goal, std::vector<std::size_t>& path)
   {
-    const std::size_t n = m_pred.size();
-    if(m_idist.size() != n) { m_idist.assign(n, 0u); m_dist_stamp.assign(n, 0); m_dpred.assign(n, 0); }
-    {
-      std::vector<unsigned>* arrays[] = {&m_dist_stamp};
-      m_dist_epoch = m_dist_epoch_counter.next(arrays, 1);
-    }
+    new_search_epoch();
     m_buckets.resize(m_icost + 2);
     for(auto& b : m_buckets) b.clear();
-    m_reached.clear();
-    new_color_epoch();
     unsigned best = (std::numeric_limits<unsigned>::max)();
     std::size_t last = gp_npos;
     bool done = false;
@@ -456,7 +476,7 @@ public:
     Color_map cm;
     cm.s = this;
     set_idistance(src, 0u);
-    m_dpred[src] = src;
+    m_vs[src].pred = std::uint32_t(src);
     const Filtered_graph fg = filtered_graph();
     boost::breadth_first_visit(fg, src, Q, vis, cm);
     m_last_visited = m_reached.size();
@@ -464,7 +484,7 @@ public:
   }
 
   // The vertices the last failed search reached: none of them leads to the goal.
-  const std::vector<std::size_t>& last_reached() const { return m_collapse_cost > 0 ? m_reached : m_queue; }
+  const std::vector<std::size_t>& last_reached() const { return m_reached; }
 
   // Whether no path of the filtered graph leads from `src` into `goal`, decided by searching
   // backwards from `goal` over the same filters: true if the vertices that can reach it run
@@ -511,13 +531,12 @@ public:
     // Budget 256: the least total work (both directions) measured on fertility and dragon.
     if(goal_unreachable(src, goal, 256)) {
       m_last_visited = m_back_queue.size();
-      m_queue.clear(); // last_reached(): this search reached nothing forwards
-      m_reached.clear();
+      m_reached.clear(); // last_reached(): this search reached nothing forwards
       return false;
     }
     if(m_collapse_cost > 0)
       return m_icost > 0 ? bucket_cheapest_path(src, goal, path) : bgl_cheapest_path(src, goal, path);
-    new_color_epoch();
+    new_search_epoch();
     m_queue.clear();
     bool done = false;
     std::size_t last = gp_npos;
@@ -526,7 +545,7 @@ public:
     Q.done = &done;
     Visitor vis;
     vis.goal = goal;
-    vis.pred = m_pred.data();
+    vis.s = this;
     vis.last = &last;
     vis.done = &done;
     Color_map cm;
@@ -542,10 +561,10 @@ public:
   /// BGL overhead measured in the benchmark).
   bool hand_rolled_shortest_path(std::size_t src, std::size_t goal, std::vector<std::size_t>& path)
   {
-    new_color_epoch();
+    new_search_epoch();
     m_queue.clear();
     m_queue.push_back(src);
-    m_color[src] = (m_color_epoch << 3) | unsigned(boost::gray_color);
+    set_color(src, boost::gray_color);
     const Graph& G = m_c.smg;
     for(std::size_t head = 0; head < m_queue.size(); ++head) {
       const std::size_t u = m_queue[head];
@@ -554,9 +573,9 @@ public:
         const State_machine_edge e = G.out_edge(u, k);
         if(!keep_vertex(e.target) || !keep_transition(e)) continue;
         if(e.target == goal) { m_last_visited = m_queue.size(); return reconstruct(src, u, path); }
-        if((m_color[e.target] >> 3) == m_color_epoch) continue;
-        m_color[e.target] = (m_color_epoch << 3) | unsigned(boost::gray_color);
-        m_pred[e.target] = std::uint32_t(u);
+        if(color(e.target) != boost::white_color) continue;
+        set_color(e.target, boost::gray_color);
+        m_vs[e.target].pred = std::uint32_t(u);
         m_queue.push_back(e.target);
       }
     }
@@ -613,19 +632,20 @@ private:
   void mark_static_exclusions()
   {
     for(std::size_t v = 0; v < m_static_ok.size(); ++v)
-      if(!m_static_ok[v]) m_forbid_stamp[v] = static_exclusion;
+      if(!m_static_ok[v]) m_vs[v].forbid = static_exclusion;
   }
-  void new_color_epoch()
+  void new_search_epoch()
   {
-    if(++m_color_epoch >= (1u << 29)) { // the epoch must fit beside the colour
-      std::fill(m_color.begin(), m_color.end(), 0u);
-      m_color_epoch = 1;
+    if(++m_epoch == 0) { // wrapped around: clear once every 2^32 searches
+      for(Vstate& r : m_vs) r.stamp = 0;
+      m_epoch = 1;
     }
+    m_reached.clear();
   }
   bool reconstruct(std::size_t src, std::size_t last, std::vector<std::size_t>& path)
   {
     path.clear();
-    for(std::size_t v = last; v != src; v = m_pred[v]) {
+    for(std::size_t v = last; v != src; v = m_vs[v].pred) {
       path.push_back(v);
       if(path.size() > m_queue.size() + 1) return false; // corrupt predecessor chain: cannot happen
     }
@@ -635,26 +655,19 @@ private:
   }
 
 public:
-  // Read by Color_map's free get/put (friends of Color_map, not of this class).
-  unsigned m_color_epoch = 0;
-  std::vector<unsigned> m_color;
+  // Read by the property maps' free get/put (friends of those maps, not of this class).
+  std::vector<Vstate> m_vs;
 
 private:
   const Context& m_c;
-  Epoch m_forbid_epoch_counter, m_fv_epoch_counter, m_pe_epoch_counter;
+  Epoch m_fv_epoch_counter, m_pe_epoch_counter;
   unsigned m_forbid_epoch = 0, m_fv_epoch = 0;
-  std::vector<std::uint32_t> m_pred;
+  std::uint32_t m_epoch = 0; // the current search (Vstate::stamp)
   double m_collapse_cost = 0;
-  std::vector<double> m_dist;
-  std::vector<unsigned> m_dist_stamp;
-  unsigned m_dist_epoch = 0;
-  Epoch m_dist_epoch_counter;
+  std::vector<double> m_dist; // BGL's Dijkstra (non-integral costs) only
   std::vector<std::size_t> m_reached;
-  std::vector<std::size_t> m_dpred;
-  std::vector<unsigned> m_idist;
   unsigned m_icost = 0;
   std::vector<std::vector<std::pair<std::size_t, unsigned> > > m_buckets;
-  std::vector<unsigned> m_forbid_stamp;
   std::vector<std::uint8_t> m_static_ok;
   std::vector<unsigned> m_fv_stamp, m_pe_stamp;
   std::vector<std::uint8_t> m_fv_count, m_pe_count;
