@@ -245,6 +245,11 @@ public:
     // cost 2 alone 2408 / 525, cost 0 alone (without the pool) 2396 / 679.
     double collapse_cost = 2;
     double second_collapse_cost = 0; // < 0: no second search
+    // The second closing only in rounds where nothing improves (the first closings of all
+    // helices found nothing). Measured on fertility, mean over seeds 0-4: both closings always
+    // 1583 quads / 233 patches (618 patches at >= 2387 quads) in 5.3 s, the second never
+    // 1502 / 215 (612) in 3.0 s; but the duck stayed at 186 / 186 without it (63 / 57 with).
+    bool second_closing_when_stuck = true;
     std::size_t minimum_faces = 0;
     // Meshes with at least this many faces apply several disjoint operators per round
     // (apply_disjoint()). Below, one per round: on fertility (3357 quads) several per round
@@ -458,6 +463,9 @@ public:
     bool searched = false;   // its corrections are in the pool
     bool changed = false;    // it continues a helix of the previous detection
     bool deepened = false;   // searched again with all columns (see pooled_round())
+    bool second_closed = false; // its columns were closed with the second collapse cost too
+    std::size_t columns = 0;    // the columns of its last search ...
+    std::uint32_t column_seed = 0; // ... and their seed
     std::size_t current = 0; // its index in this round's helices
   };
 
@@ -567,16 +575,13 @@ public:
       }
       return *finder;
     };
-    auto search = [&](std::size_t r) {
-      Helix_record& rec = records_[r];
-      const bool deepen = rec.searched; // a changed helix, searched again with all columns
-      rec.searched = true;
-      const Helix& helix = helices[rec.current];
+    // Searches record r's helix with `columns` columns chosen by `column_seed`, closed with `costs`.
+    auto search_columns = [&](std::size_t r, std::size_t columns, std::uint32_t column_seed,
+                              const std::vector<double>& costs) {
+      const Helix& helix = helices[records_[r].current];
       visitor_.on_helix_selected(helix);
-      const std::size_t columns = rec.changed && !deepen ? settings_.changed_helix_columns : settings_.columns_per_helix;
-      const std::uint32_t column_seed = seed + std::uint32_t(r) + (deepen ? 0x9e3779b9u : 0u);
       auto found = corrections(the_finder(), m, lines, helices, helix, protected_loops, column_seed,
-                               columns, closing_costs());
+                               columns, costs);
       for(auto& c : found) {
         Pooled p;
         p.e.op = std::move(c.gp_operator);
@@ -586,6 +591,24 @@ public:
         p.helix = r;
         pool_.push_back(std::move(p));
       }
+    };
+    const std::vector<double> all_costs = closing_costs();
+    auto search = [&](std::size_t r, bool stuck) {
+      Helix_record& rec = records_[r];
+      const bool deepen = rec.searched; // a changed helix, searched again with all columns
+      rec.searched = true;
+      rec.columns = rec.changed && !deepen ? settings_.changed_helix_columns : settings_.columns_per_helix;
+      rec.column_seed = seed + std::uint32_t(r) + (deepen ? 0x9e3779b9u : 0u);
+      const bool both = stuck || !settings_.second_closing_when_stuck;
+      rec.second_closed = both;
+      search_columns(r, rec.columns, rec.column_seed, both ? all_costs : std::vector<double>(1, all_costs.front()));
+    };
+    // The closings with the second cost of the columns search() closed with the first only.
+    auto close_second = [&](std::size_t r) {
+      Helix_record& rec = records_[r];
+      rec.second_closed = true;
+      if(all_costs.size() > 1)
+        search_columns(r, rec.columns, rec.column_seed, std::vector<double>(1, all_costs[1]));
     };
     // The helices not searched yet, most wound first. Bounded work per round on large
     // meshes: the helices beyond the bound (the least wound) wait for a later round.
@@ -597,7 +620,7 @@ public:
     const std::size_t bound = m.number_of_faces() >= settings_.several_operators_from_faces
                                 ? settings_.large_mesh_helices_per_round : settings_.helices_per_round;
     for(std::size_t k = 0; k < pending.size() && k < bound; ++k)
-      search(pending[k]);
+      search(pending[k], false);
 
     // Lazy selection. Protections are those of the current helices.
     std::vector<std::vector<char> > protection(helices.size());
@@ -617,34 +640,49 @@ public:
       const Pooled& p = pool_[i];
       return Key(p.evaluated_at == npos ? std::numeric_limits<double>::infinity() : p.e.score, npos - i);
     };
-    std::priority_queue<Key> heap;
-    for(std::size_t i = 0; i < pool_.size(); ++i) heap.push(key(i));
     std::size_t chosen = npos;
     std::vector<std::size_t> evaluated;
-    while(!heap.empty()) {
-      const std::size_t i = npos - heap.top().second;
-      heap.pop();
-      Pooled& p = pool_[i];
-      if(!p.alive) continue;
-      if(p.evaluated_at != operations) {
-        refresh(p);
-        if(p.alive) { evaluated.push_back(i); heap.push(key(i)); }
-        continue;
-      }
-      if(is_improving(p.e)) chosen = i;
-      break;
-    }
-    if(chosen == npos) {
-      // Nothing current improves: search the helices left, the changed ones again with all
-      // columns (not on large meshes: there it cost dragon 30 % more time for a result no
-      // better), and refresh what is stale
-      // before giving up.
-      const bool deepen = m.number_of_faces() < settings_.several_operators_from_faces;
-      for(std::size_t r = 0; r < records_.size(); ++r)
-        if(records_[r].alive && (!records_[r].searched || (deepen && records_[r].changed && !records_[r].deepened))) {
-          if(records_[r].searched) records_[r].deepened = true;
-          search(r);
+    auto select = [&]() {
+      std::priority_queue<Key> heap;
+      for(std::size_t i = 0; i < pool_.size(); ++i) heap.push(key(i));
+      while(!heap.empty()) {
+        const std::size_t i = npos - heap.top().second;
+        heap.pop();
+        Pooled& p = pool_[i];
+        if(!p.alive) continue;
+        if(p.evaluated_at != operations) {
+          refresh(p);
+          if(p.alive) { evaluated.push_back(i); heap.push(key(i)); }
+          continue;
         }
+        if(is_improving(p.e)) chosen = i;
+        break;
+      }
+    };
+    select();
+    // Large meshes: the helices beyond the bound, `bound` at a time, until one improves.
+    // Searching them all at once (as below) kept the 92,628-quad dragon in its first round
+    // for more than 20 minutes.
+    if(m.number_of_faces() >= settings_.several_operators_from_faces)
+      for(std::size_t k = bound; chosen == npos && k < pending.size(); ) {
+        for(const std::size_t end = (std::min)(pending.size(), k + bound); k < end; ++k)
+          search(pending[k], false);
+        select();
+      }
+    if(chosen == npos) {
+      // Nothing current improves: search the helices left, close the columns searched with
+      // the first cost only with the second cost too, search the changed helices again with
+      // all columns (not on large meshes: there it cost dragon 30 % more time for a result
+      // no better), and refresh what is stale before giving up.
+      const bool deepen = m.number_of_faces() < settings_.several_operators_from_faces;
+      for(std::size_t r = 0; r < records_.size(); ++r) {
+        if(!records_[r].alive) continue;
+        if(records_[r].searched && !records_[r].second_closed) close_second(r);
+        if(!records_[r].searched || (deepen && records_[r].changed && !records_[r].deepened)) {
+          if(records_[r].searched) records_[r].deepened = true;
+          search(r, true);
+        }
+      }
       for(std::size_t i = 0; i < pool_.size(); ++i)
         if(pool_[i].alive && pool_[i].evaluated_at != operations) { refresh(pool_[i]); if(pool_[i].alive) evaluated.push_back(i); }
       for(std::size_t i = 0; i < pool_.size(); ++i)
