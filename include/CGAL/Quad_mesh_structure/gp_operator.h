@@ -188,6 +188,14 @@ public:
   /// The extra cost of a collapse step (see `set_collapse_cost()`).
   double collapse_cost() const { return m_search->collapse_cost(); }
 
+  /// Forbids shifting `h` (both shift states) in every later search of this finder, as if
+  /// passed to every `close()` among the forbidden steps, without the cost of passing it.
+  void forbid_shifts_always(halfedge_descriptor h)
+  {
+    m_search->exclude(graph().vertex(h, Atomic_operation::shift_left));
+    m_search->exclude(graph().vertex(h, Atomic_operation::shift_right));
+  }
+
   /// Whether the static exclusions (features, frozen elements, direct singular merges,
   /// boundary) allow the graph vertex (`h`, `op`).
   bool is_allowed(halfedge_descriptor h, Atomic_operation op) const

@@ -239,6 +239,10 @@ public:
     std::size_t helices_per_round = 120;         // helices searched at most per round (cost bound)
     std::size_t lookahead_depth = 4;
     std::size_t lookahead_nodes = 40;
+    // No look-ahead on larger meshes: it found nothing on any shared mesh (seeds 0 and 1;
+    // the generated cubes need it), and on dragon (23157 quads) its 40 nodes took 22.8 s
+    // of 70.7 s.
+    std::size_t lookahead_below_faces = 10000;
     // Every column is closed twice: preferring fewer collapses (cost 2, see
     // GP_operator_finder::set_collapse_cost()) and by the paper's shortest cycle (cost 0).
     // Measured on fertility at 974b7a2: the union reaches 2397 quads / 485 patches at >= 2387 quads,
@@ -285,20 +289,30 @@ public:
     });
   }
 
-  // The halfedges no shift may touch in any correction: the sides of pitch-0 loops.
-  static std::vector<char> loop_protection(const Mesh& m, const Q_helix_detection_result<Mesh>& d)
+  // The halfedges no shift may touch in any correction: the sides of pitch-0 loops (also
+  // listed in loop_list_).
+  std::vector<char> loop_protection(const Mesh& m, const Q_helix_detection_result<Mesh>& d)
   {
     std::vector<char> marks(num_halfedges(m), 0);
+    std::vector<std::size_t> list;
     for(const auto& loop : d.pitch_zero_loops)
-      internal::mark_side_halfedges(loop, m, marks);
+      internal::mark_side_halfedges(loop, m, marks, nullptr, &list);
+    loop_list_.clear();
+    for(std::size_t i : list) loop_list_.push_back(Halfedge_index(typename Mesh::size_type(i)));
     return marks;
+  }
+  // No search of `finder` shifts what loop_protection() flagged last.
+  void protect_loops(GP_operator_finder<Mesh>& finder) const
+  {
+    for(Halfedge_index h : loop_list_) finder.forbid_shifts_always(h);
   }
 
   // The bundle of `helix` (flags over faces) and the halfedges its corrections may not shift
   // (flags over halfedges): pitch-0 loops and the helices of two or more windings outside it.
   static void bundle_and_protection(const Mesh& m, const Lines& lines, const std::vector<Helix>& helices,
                                     const Helix& helix, const std::vector<char>& protected_loops,
-                                    std::vector<char>& region, std::vector<char>& protect)
+                                    std::vector<char>& region, std::vector<char>& protect,
+                                    std::vector<std::size_t>* protect_list = nullptr)
   {
     region.assign(num_faces(m), 0);
     for(const auto& other : helices)
@@ -308,7 +322,7 @@ public:
     protect = protected_loops;
     for(const auto& other : helices)
       if(other.winding_number >= 2. && &other != &helix)
-        internal::mark_side_halfedges(other, m, protect, &region);
+        internal::mark_side_halfedges(other, m, protect, &region, protect_list);
   }
 
   // The GP-operators that remove one unit of pitch of `helix`: its correction columns
@@ -321,11 +335,17 @@ public:
                                                    std::size_t columns, const std::vector<double>& costs)
   {
     std::vector<char> region, protect;
-    bundle_and_protection(m, lines, helices, helix, protected_loops, region, protect);
+    std::vector<std::size_t> added;
+    bundle_and_protection(m, lines, helices, helix, protected_loops, region, protect, &added);
+    // The protected halfedges as a list; the loops' ones are excluded in `finder` already
+    // (protect_loops()).
+    std::vector<Halfedge_index> protect_list;
+    for(std::size_t i : added) protect_list.push_back(Halfedge_index(typename Mesh::size_type(i)));
     CGAL::Real_timer timer;
     timer.start();
     std::vector<std::vector<Helix_correction<Mesh> > > per_cost;
-    internal::q_helix_corrections_for_costs(finder, m, helix, region, protect, columns, seed, costs, per_cost);
+    internal::q_helix_corrections_for_costs(finder, m, helix, region, protect, columns, seed, costs, per_cost,
+                                            &protect_list);
     timer.stop();
     report_.seconds_search += timer.time();
     std::vector<Helix_correction<Mesh> > out;
@@ -408,6 +428,7 @@ public:
     std::size_t improving_helices = 0;
     GP_operator_finder<Mesh> finder(m, gp_parameters(m));
     finder.set_collapse_cost(settings_.collapse_cost);
+    protect_loops(finder);
     std::size_t tried = 0;
     const std::size_t bound = m.number_of_faces() >= settings_.several_operators_from_faces
                                 ? settings_.large_mesh_helices_per_round : settings_.helices_per_round;
@@ -572,6 +593,7 @@ public:
       if(!finder) {
         finder.reset(new GP_operator_finder<Mesh>(m, gp_parameters(m)));
         finder->set_collapse_cost(settings_.collapse_cost);
+        protect_loops(*finder);
       }
       return *finder;
     };
@@ -938,6 +960,7 @@ private:
   std::vector<Helix_record> records_;
   std::vector<char> blocked_; // vertices near this round's applied operators
   std::vector<char> touched_; // vertices near the operators applied since the last smoothing
+  std::vector<Halfedge_index> loop_list_; // the halfedges loop_protection() flagged
   bool whole_mesh_changed_ = false;
   Patch_counter<Point> patch_counter_;
 };
@@ -949,8 +972,10 @@ private:
 /// (Section 3 of the paper, with trial evaluation). Each round detects the minimal
 /// q-helices and, for every helix not seen in an earlier round (at most 120, or 10 on meshes
 /// of 10,000 quads or more), computes its GP-operator corrections (`q_helix_corrections()`:
-/// columns across the helix bundle, both shift directions, each column closed twice: by the
-/// cheapest cycle with collapse steps costing 3 and by the paper's shortest cycle); a helix
+/// columns across the helix bundle, both shift directions, each column closed by the
+/// cheapest cycle with collapse steps costing 3, and in rounds where nothing improves also
+/// by the paper's shortest cycle; on meshes of 10,000 quads or more the helices beyond the
+/// bound are searched 10 at a time until one improves); a helix
 /// that continues one the last operators changed keeps that helix's surviving corrections
 /// and gets 2 new columns instead of 6. Pitch-0 quad loops are protected (no shift of an edge
 /// beside them), as are helices with at least two windings outside the bundle being
@@ -959,9 +984,10 @@ private:
 /// candidate is trial-executed and its base-complex patches counted; the pool is ranked by
 /// patches gained per quad removed (plus one) and re-evaluated lazily on the current mesh
 /// until the best candidate is current. It is applied if it improves (gains more than
-/// `face_loss_weight` patches per removed quad). When nothing improves, a bounded
-/// depth-first look-ahead over lossless operators (shift rings, worse states allowed)
-/// searches for a better state: the cubes with a shifted band need it. After every round
+/// `face_loss_weight` patches per removed quad). When nothing improves on a mesh of fewer
+/// than 10,000 quads, a bounded depth-first look-ahead over lossless operators (shift rings,
+/// worse states allowed) searches for a better state: the cubes with a shifted band need it.
+/// After every round
 /// the surroundings of its operators are relaxed tangentially (projected onto the input
 /// surface); the returned mesh is relaxed everywhere. The mesh
 /// with the fewest patches seen is returned.
@@ -1156,6 +1182,8 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
         optimizer.apply_disjoint(pm, patches, report.operations, max_ops, applied);
       } else {
         // Stuck: look for lossless operators through worse states to a better one.
+        if(pm.number_of_faces() >= settings.lookahead_below_faces)
+          break;
         std::vector<typename Optimizer::Evaluated> path;
         std::shared_ptr<Mesh> found;
         std::size_t nodes = 0;

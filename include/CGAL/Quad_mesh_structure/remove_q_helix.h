@@ -23,6 +23,7 @@
 #include <cstdint>
 #include <optional>
 #include <random>
+#include <unordered_set>
 #include <vector>
 
 namespace CGAL {
@@ -70,16 +71,16 @@ correction_column(typename boost::graph_traits<FaceGraph>::halfedge_descriptor e
   typedef typename boost::graph_traits<FaceGraph>::face_descriptor face_descriptor;
   auto fid = [&](face_descriptor f) { return std::size_t(get(CGAL::face_index, g, f)); };
   const face_descriptor start = face(e, g);
-  std::vector<char> seen(num_faces(g), 0);
-  seen[fid(start)] = 1;
+  // The faces passed (a column is short: no flags over all faces, which cost O(#faces) per column).
+  std::unordered_set<std::size_t> seen;
+  seen.insert(fid(start));
   auto walk = [&](halfedge_descriptor h, std::vector<halfedge_descriptor>& out) -> bool {
     for(;;) {
       if(is_border(opposite(h, g), g)) return false;
       const face_descriptor b = face(opposite(h, g), g);
       if(!region[fid(b)]) return false;
       if(b == start) { out.push_back(h); return true; }
-      if(seen[fid(b)]) return false;
-      seen[fid(b)] = 1;
+      if(!seen.insert(fid(b)).second) return false;
       out.push_back(h);
       h = next_dual_halfedge(h, Turn::straight, g);
     }
@@ -103,17 +104,20 @@ correction_column(typename boost::graph_traits<FaceGraph>::halfedge_descriptor e
 // Marks (by halfedge index) the halfedges parallel to a helix's line in the faces it
 // visits, both orientations: shifting one of them changes that helix's pitch or breaks
 // that loop.
+// `list`, if given, receives the indices marked (repeats included).
 template <class FaceGraph, class Helix>
 void mark_side_halfedges(const Helix& helix, const FaceGraph& g, std::vector<char>& marks,
-                         const std::vector<char>* skip_faces = nullptr)
+                         const std::vector<char>* skip_faces = nullptr, std::vector<std::size_t>* list = nullptr)
 {
   for(auto h : helix.dual_halfedges) {
     if(skip_faces && (*skip_faces)[get(CGAL::face_index, g, face(h, g))])
       continue;
-    for(auto s : {next(h, g), prev(h, g)}) {
-      marks[get(CGAL::halfedge_index, g, s)] = 1;
-      marks[get(CGAL::halfedge_index, g, opposite(s, g))] = 1;
-    }
+    for(auto s : {next(h, g), prev(h, g)})
+      for(auto x : {s, opposite(s, g)}) {
+        const std::size_t i = get(CGAL::halfedge_index, g, x);
+        marks[i] = 1;
+        if(list) list->push_back(i);
+      }
   }
 }
 
@@ -136,7 +140,9 @@ void q_helix_corrections_for_costs(GP_operator_finder<FaceGraph, VertexPointMap>
                                    const std::vector<char>& protected_halfedges,
                                    std::size_t maximum_number_of_columns, std::uint32_t seed,
                                    const std::vector<double>& costs,
-                                   std::vector<std::vector<Helix_correction<FaceGraph> > >& out)
+                                   std::vector<std::vector<Helix_correction<FaceGraph> > >& out,
+                                   const std::vector<typename boost::graph_traits<FaceGraph>::halfedge_descriptor>*
+                                     protected_list = nullptr)
 {
   typedef typename boost::graph_traits<FaceGraph>::halfedge_descriptor halfedge_descriptor;
   typedef GP_operator_step<FaceGraph> Step;
@@ -144,8 +150,7 @@ void q_helix_corrections_for_costs(GP_operator_finder<FaceGraph, VertexPointMap>
   if(helix.dual_halfedges.empty())
     return;
   const double cost_before = finder.collapse_cost();
-  std::vector<char> sides(num_halfedges(g), 0);
-  internal::mark_side_halfedges(helix, g, sides);
+  auto hid = [&](halfedge_descriptor h) { return std::size_t(get(CGAL::halfedge_index, g, h)); };
 
   const std::size_t first_winding = (std::min)(helix.dual_halfedges.size(),
                                                (std::max)(std::size_t(1), helix.turn_length));
@@ -153,15 +158,25 @@ void q_helix_corrections_for_costs(GP_operator_finder<FaceGraph, VertexPointMap>
   for(std::size_t i = 0; i < first_winding; ++i) positions[i] = i;
   internal::seeded_shuffle(positions, seed);
 
-  // The shifts never used, whatever the column: the helix's side halfedges and the protected
-  // ones (collected once; each column then skips its own halfedges).
+  // The shifts never used, whatever the column: the helix's side halfedges (as
+  // mark_side_halfedges() marks them) and the protected ones, by increasing index (collected
+  // once; each column then skips its own halfedges). From `protected_list` if given: no
+  // pass over all halfedges per helix (on dragon that pass was 11 % of the optimizer's time).
   std::vector<halfedge_descriptor> never_shifted;
-  for(auto h : halfedges(g)) {
-    const std::size_t i = get(CGAL::halfedge_index, g, h);
-    if(sides[i] || (!protected_halfedges.empty() && protected_halfedges[i]))
-      never_shifted.push_back(h);
-  }
-  std::vector<char>& in_column = sides; // reused: 2 marks a halfedge of the current column
+  for(auto h : helix.dual_halfedges)
+    for(auto s : {next(h, g), prev(h, g)}) {
+      never_shifted.push_back(s);
+      never_shifted.push_back(opposite(s, g));
+    }
+  if(protected_list)
+    never_shifted.insert(never_shifted.end(), protected_list->begin(), protected_list->end());
+  else if(!protected_halfedges.empty())
+    for(auto h : halfedges(g))
+      if(protected_halfedges[hid(h)]) never_shifted.push_back(h);
+  std::sort(never_shifted.begin(), never_shifted.end(),
+            [&](halfedge_descriptor a, halfedge_descriptor b) { return hid(a) < hid(b); });
+  never_shifted.erase(std::unique(never_shifted.begin(), never_shifted.end()), never_shifted.end());
+  std::vector<std::size_t> in_column; // the current column's halfedges, sorted
   std::vector<Step> forbidden;
 
   std::vector<std::vector<halfedge_descriptor> > tried;
@@ -185,20 +200,15 @@ void q_helix_corrections_for_costs(GP_operator_finder<FaceGraph, VertexPointMap>
         (!protected_halfedges.empty() && protected_halfedges[get(CGAL::halfedge_index, g, h)]);
     if(touches_protected)
       continue;
-    std::vector<char> saved_marks;
-    for(auto h : col.first) {
-      char& mark = in_column[get(CGAL::halfedge_index, g, h)];
-      saved_marks.push_back(mark);
-      mark = 2;
-    }
+    in_column.clear();
+    for(auto h : col.first) in_column.push_back(hid(h));
+    std::sort(in_column.begin(), in_column.end());
     forbidden.clear();
     for(auto h : never_shifted)
-      if(in_column[get(CGAL::halfedge_index, g, h)] != 2) {
+      if(!std::binary_search(in_column.begin(), in_column.end(), hid(h))) {
         forbidden.push_back(Step{h, Atomic_operation::shift_left});
         forbidden.push_back(Step{h, Atomic_operation::shift_right});
       }
-    for(std::size_t k = col.first.size(); k-- > 0;) // in reverse: a halfedge may repeat
-      in_column[get(CGAL::halfedge_index, g, col.first[k])] = saved_marks[k];
     for(std::size_t k = 0; k < costs.size(); ++k) {
       if(costs.size() > 1 || costs[k] != cost_before) finder.set_collapse_cost(costs[k]);
       for(Atomic_operation shift : {Atomic_operation::shift_right, Atomic_operation::shift_left}) {

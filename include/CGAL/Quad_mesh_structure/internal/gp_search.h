@@ -227,6 +227,8 @@ public:
     }
   }
   void forbid(std::size_t v) { if(m_vs[v].forbid != static_exclusion) m_vs[v].forbid = m_forbid_epoch; }
+  // Excludes `v` from every later search (as the static exclusions).
+  void exclude(std::size_t v) { m_static_ok[v] = 0; m_vs[v].forbid = static_exclusion; }
 
   // The faces visited by the prefix v_0..v_k: visit i is the transition v_i -> v_{i+1}
   // through face(opposite(h_i)).
