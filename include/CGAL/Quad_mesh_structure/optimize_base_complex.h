@@ -243,16 +243,17 @@ public:
     // the generated cubes need it), and on dragon (23157 quads) its 40 nodes took 22.8 s
     // of 70.7 s.
     std::size_t lookahead_below_faces = 10000;
-    // Every column is closed twice: preferring fewer collapses (cost 2, see
+    // Columns are closed preferring fewer collapses (cost 2, see
     // GP_operator_finder::set_collapse_cost()) and by the paper's shortest cycle (cost 0).
-    // Measured on fertility at 974b7a2: the union reaches 2397 quads / 485 patches at >= 2387 quads,
-    // cost 2 alone 2408 / 525, cost 0 alone (without the pool) 2396 / 679.
+    // Measured on fertility at 974b7a2 (seed 0): the union reaches 2397 quads / 485 patches at
+    // >= 2387 quads, cost 2 alone 2408 / 525, cost 0 alone (without the pool) 2396 / 679.
     double collapse_cost = 2;
     double second_collapse_cost = 0; // < 0: no second search
     // The second closing only in rounds where nothing improves (the first closings of all
     // helices found nothing). Measured on fertility, mean over seeds 0-4: both closings always
     // 1583 quads / 233 patches (618 patches at >= 2387 quads) in 5.3 s, the second never
-    // 1502 / 215 (612) in 3.0 s; but the duck stayed at 186 / 186 without it (63 / 57 with).
+    // 1502 / 215 (612) in 3.0 s, only when stuck the same figures in 3.4 s; the duck ends at
+    // 186 / 186 both ways (63 / 57 with both closings always, seed 0).
     bool second_closing_when_stuck = true;
     std::size_t minimum_faces = 0;
     // Meshes with at least this many faces apply several disjoint operators per round
