@@ -255,6 +255,11 @@ public:
     // 1502 / 215 (612) in 3.0 s, only when stuck the same figures in 3.4 s; the duck ends at
     // 186 / 186 both ways (63 / 57 with both closings always, seed 0).
     bool second_closing_when_stuck = true;
+    // Restarts of one closing (GP_operator_finder::set_maximum_number_of_searches(); the
+    // finder's default is 64). Fertility, seeds 0-4, both with and without a quad bound: the
+    // same results with 16 as with 64 (8 changes them); on the 92,628-quad dragon the closings
+    // that need more than 16 searches did 10 % of the search work.
+    std::size_t searches_per_closing = 16;
     std::size_t minimum_faces = 0;
     // Meshes with at least this many faces apply several disjoint operators per round
     // (apply_disjoint()). Below, one per round: on fertility (3357 quads) several per round
@@ -429,6 +434,7 @@ public:
     std::size_t improving_helices = 0;
     GP_operator_finder<Mesh> finder(m, gp_parameters(m));
     finder.set_collapse_cost(settings_.collapse_cost);
+    finder.set_maximum_number_of_searches(settings_.searches_per_closing);
     protect_loops(finder);
     std::size_t tried = 0;
     const std::size_t bound = m.number_of_faces() >= settings_.several_operators_from_faces
@@ -594,6 +600,7 @@ public:
       if(!finder) {
         finder.reset(new GP_operator_finder<Mesh>(m, gp_parameters(m)));
         finder->set_collapse_cost(settings_.collapse_cost);
+        finder->set_maximum_number_of_searches(settings_.searches_per_closing);
         protect_loops(*finder);
       }
       return *finder;
