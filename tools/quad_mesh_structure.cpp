@@ -19,6 +19,7 @@
 #include <CGAL/Quad_mesh_structure/read_quad_mesh.h>
 
 #include <CGAL/IO/Color.h>
+#include <CGAL/Real_timer.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -302,11 +303,30 @@ int cmd_base_complex(int argc, char** argv)
   return 0;
 }
 
-// Progress on stderr: one line rewritten in place on a terminal, a line per report otherwise.
+// Progress on stderr, a line per report: after a round (at most one every 0.5 s), and inside a
+// long round (a large mesh where nothing improves searches helix after helix) every 10 s.
 struct Progress_visitor : QMS::Base_complex_optimization_visitor_base
 {
   bool quiet = false;
   double last = -1;
+  std::size_t detected = 0, searched = 0;
+  CGAL::Real_timer timer;
+  Progress_visitor() { timer.start(); }
+  template <class Detection>
+  void on_helices_detected(const Detection& d)
+  {
+    detected = d.helices.size();
+    searched = 0;
+  }
+  template <class Helix>
+  void on_helix_selected(const Helix&)
+  {
+    ++searched;
+    if(quiet || timer.time() - last < 10) return;
+    last = timer.time();
+    std::cerr << "optimize: round in progress, " << searched << " helix searches (" << detected
+              << " helices detected), " << last << " s\n";
+  }
   void on_progress(const QMS::Base_complex_optimization_progress& p)
   {
     if(quiet || p.seconds - last < 0.5) return;

@@ -506,11 +506,15 @@ public:
     return key;
   }
 
-  // Whether `op` shifts a halfedge flagged in `protect` (what the search forbids).
-  static bool shifts_protected(const GP_operator<Mesh>& op, const std::vector<char>& protect)
+  // Whether `op` shifts a halfedge flagged in `loops` or listed in `sorted_extra` (what the
+  // search forbids).
+  static bool shifts_protected(const GP_operator<Mesh>& op, const std::vector<char>& loops,
+                               const std::vector<std::size_t>& sorted_extra)
   {
     for(const auto& s : op.steps)
-      if(s.operation != Atomic_operation::collapse && protect[std::size_t(s.halfedge)])
+      if(s.operation != Atomic_operation::collapse &&
+         (loops[std::size_t(s.halfedge)] ||
+          std::binary_search(sorted_extra.begin(), sorted_extra.end(), std::size_t(s.halfedge))))
         return true;
     return false;
   }
@@ -652,16 +656,22 @@ public:
     for(std::size_t k = 0; k < pending.size() && k < bound; ++k)
       search(pending[k], false);
 
-    // Lazy selection. Protections are those of the current helices.
-    std::vector<std::vector<char> > protection(helices.size());
+    // Lazy selection. Protections are those of the current helices: the loops' (one mask)
+    // and, per helix, a list of the sides of the wound helices outside its bundle. (A mask
+    // per helix is 2652 x 370 KB, about 1 GB, on the 92,628-quad dragon.)
+    std::vector<std::vector<std::size_t> > protection(helices.size());
+    std::vector<char> has_protection(helices.size(), 0);
     auto refresh = [&](Pooled& p) {
       const std::size_t hi = records_[p.helix].current;
-      if(protection[hi].empty()) {
-        std::vector<char> region;
-        bundle_and_protection(m, lines, helices, helices[hi], protected_loops, region, protection[hi]);
+      if(!has_protection[hi]) {
+        has_protection[hi] = 1;
+        std::vector<char> region, protect;
+        bundle_and_protection(m, lines, helices, helices[hi], protected_loops, region, protect, &protection[hi]);
+        std::sort(protection[hi].begin(), protection[hi].end());
+        protection[hi].erase(std::unique(protection[hi].begin(), protection[hi].end()), protection[hi].end());
       }
       p.evaluated_at = operations;
-      p.alive = !shifts_protected(p.e.op, protection[hi]) &&
+      p.alive = !shifts_protected(p.e.op, protected_loops, protection[hi]) &&
                 m.number_of_faces() >= settings_.minimum_faces + p.e.op.predicted_removed_faces &&
                 evaluate(m, patches, p.e, false, the_finder());
     };
