@@ -4,9 +4,8 @@
 //
 // Every per-search record is epoch-stamped: starting a search costs O(1) and a search costs
 // what it visits, whatever the mesh size. What a search reads and writes of a graph vertex
-// (colour, distance, predecessor, exclusion) is one 16-byte record: one cache line per
-// vertex met instead of five arrays (on the 92,628-quad dragon a search ran at 92 ns per
-// vertex, nearly all of it memory stalls).
+// (colour, distance, predecessor, exclusion) is one 16-byte record instead of five arrays
+// (on the 92,628-quad dragon: 157 -> 113 ns per vertex reached).
 #ifndef CGAL_QUAD_MESH_STRUCTURE_INTERNAL_GP_SEARCH_H
 #define CGAL_QUAD_MESH_STRUCTURE_INTERNAL_GP_SEARCH_H
 
@@ -352,11 +351,11 @@ public:
         (std::numeric_limits<double>::max)(), 0., vis);
     } catch(const Dijkstra_done&) {}
     m_last_visited = m_reached.size();
-    return last != gp_npos && reconstruct_cheapest(src, last, path);
+    return last != gp_npos && reconstruct(src, last, path);
   }
 
-  // src .. last along the Dijkstra predecessors (both variants record them in the Vstate records).
-  bool reconstruct_cheapest(std::size_t src, std::size_t last, std::vector<std::size_t>& path) const
+  // src .. last along the predecessors in the records (every search variant records them).
+  bool reconstruct(std::size_t src, std::size_t last, std::vector<std::size_t>& path) const
   {
     path.clear();
     for(std::size_t v = last; v != src; v = m_vs[v].pred) {
@@ -482,7 +481,7 @@ public:
     const Filtered_graph fg = filtered_graph();
     boost::breadth_first_visit(fg, src, Q, vis, cm);
     m_last_visited = m_reached.size();
-    return last != gp_npos && reconstruct_cheapest(src, last, path);
+    return last != gp_npos && reconstruct(src, last, path);
   }
 
   // The vertices the last failed search reached: none of them leads to the goal.
@@ -643,17 +642,6 @@ private:
       m_epoch = 1;
     }
     m_reached.clear();
-  }
-  bool reconstruct(std::size_t src, std::size_t last, std::vector<std::size_t>& path)
-  {
-    path.clear();
-    for(std::size_t v = last; v != src; v = m_vs[v].pred) {
-      path.push_back(v);
-      if(path.size() > m_queue.size() + 1) return false; // corrupt predecessor chain: cannot happen
-    }
-    path.push_back(src);
-    std::reverse(path.begin(), path.end());
-    return true;
   }
 
 public:
