@@ -4,11 +4,13 @@
 
 #include <CGAL/Quad_mesh_structure/base_complex.h>
 #include <CGAL/Quad_mesh_structure/generators.h>
+#include <CGAL/Quad_mesh_structure/quad_mesh_quality.h>
 #include <CGAL/Quad_mesh_structure/quad_mesh_statistics.h>
 #include <CGAL/Quad_mesh_structure/read_quad_mesh.h>
 #include <CGAL/Quad_mesh_structure/singular_vertices.h>
 
 #include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -176,6 +178,28 @@ TEST(SharedMeshes, FertilityIsThePapersInput)
   EXPECT_EQ(s.faces, 3357u);
   EXPECT_EQ(s.singular_vertices, 48u);
   EXPECT_EQ(s.base_complex.number_of_patches, 2271u);
+}
+
+// CGAL 5.5 samples inside triangles and on edges with its global default generator whatever
+// the seed: before relative_Hausdorff_distance() seeded it, these three calls gave 0.0110,
+// 0.0108 and 0.0114.
+TEST(SharedMeshes, HausdorffDistanceIsDeterministicAndLeavesTheDefaultRandomAlone)
+{
+  Mesh a;
+  ASSERT_TRUE(qms_test::read_shared_mesh("fertility_3357q.off", a));
+  Mesh b = a;
+  const double diag = CGAL::Quad_mesh_structure::bounding_box_diagonal(a);
+  for(auto v : vertices(b)) { // along the normals, by up to 1 % of the diagonal
+    const auto n = CGAL::Polygon_mesh_processing::compute_vertex_normal(v, a);
+    b.point(v) = a.point(v) + (0.01 * diag * std::sin(0.37 * double(v.idx()))) * n;
+  }
+  CGAL::Random expected = CGAL::get_default_random();
+  const double d0 = CGAL::Quad_mesh_structure::relative_Hausdorff_distance(a, b);
+  EXPECT_EQ(CGAL::get_default_random().get_int(0, 1 << 30), expected.get_int(0, 1 << 30));
+  EXPECT_EQ(CGAL::Quad_mesh_structure::relative_Hausdorff_distance(a, b), d0);
+  EXPECT_EQ(CGAL::Quad_mesh_structure::relative_Hausdorff_distance(a, b), d0);
+  EXPECT_GT(d0, 0.005);
+  EXPECT_LT(d0, 0.0125); // (between the vertices, the triangulations differ)
 }
 
 TEST(SharedMeshes, FeatureEdgesOnlyAddPatchBorders)

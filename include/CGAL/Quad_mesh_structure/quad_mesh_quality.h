@@ -6,6 +6,7 @@
 #include <CGAL/Polygon_mesh_processing/bbox.h>
 #include <CGAL/Polygon_mesh_processing/distance.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Random.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -102,8 +103,11 @@ double bounding_box_diagonal(const FaceGraph& g)
 /// \ingroup PkgQuadMeshStructureSmoothingRef
 /// Symmetric Hausdorff distance between two polygon meshes, divided by the bounding-box
 /// diagonal of `a`: both are triangulated (copies) and compared with CGAL's
-/// `approximate_symmetric_Hausdorff_distance()` (sampling with a fixed seed, so the result is
-/// deterministic).
+/// `approximate_symmetric_Hausdorff_distance()` with a fixed seed, so the result is
+/// deterministic. (CGAL 5.5 draws the points inside a sampled triangle and on the edges
+/// from its global `CGAL::get_default_random()` whatever the seed given, which made the
+/// result for one pair of meshes vary from call to call; that generator is seeded for the
+/// call and restored after it.)
 template <class FaceGraph>
 double relative_Hausdorff_distance(const FaceGraph& a, const FaceGraph& b)
 {
@@ -116,9 +120,15 @@ double relative_Hausdorff_distance(const FaceGraph& a, const FaceGraph& b)
   const double diag = bounding_box_diagonal(ta);
   if(!(diag > 0))
     return 0.;
+  const auto np = CGAL::parameters::random_seed(1).number_of_points_per_area_unit(4000. / (diag * diag));
+  struct Seeded_default_random
+  {
+    CGAL::Random saved = CGAL::get_default_random();
+    Seeded_default_random() { CGAL::get_default_random() = CGAL::Random(1); }
+    ~Seeded_default_random() { CGAL::get_default_random() = saved; }
+  } seeded;
   const double d = CGAL::Polygon_mesh_processing::approximate_symmetric_Hausdorff_distance<CGAL::Sequential_tag>(
-    ta, tb, CGAL::parameters::random_seed(1).number_of_points_per_area_unit(4000. / (diag * diag)),
-    CGAL::parameters::random_seed(1).number_of_points_per_area_unit(4000. / (diag * diag)));
+    ta, tb, np, np);
   return d / diag;
 }
 
