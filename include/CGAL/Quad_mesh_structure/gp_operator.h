@@ -196,6 +196,22 @@ public:
     m_search->exclude(graph().vertex(h, Atomic_operation::shift_right));
   }
 
+  /// Forbids shifting the halfedges of `hs` (both shift states) in every later search
+  /// (`find()`, `close()`), except on the halfedges of the open path `close()` closes, until
+  /// the next call (an empty range lifts them): what passing them minus the open path's
+  /// halfedges to each `close()` among the forbidden steps does, at O(|hs|) once instead of
+  /// per `close()`.
+  template <class HalfedgeRange>
+  void forbid_shifts_in_closings(const HalfedgeRange& hs)
+  {
+    std::vector<std::size_t> vs;
+    for(halfedge_descriptor h : hs) {
+      vs.push_back(graph().vertex(h, Atomic_operation::shift_left));
+      vs.push_back(graph().vertex(h, Atomic_operation::shift_right));
+    }
+    m_search->set_shared_exclusions(std::move(vs));
+  }
+
   /// Whether the static exclusions (features, frozen elements, direct singular merges,
   /// boundary) allow the graph vertex (`h`, `op`).
   bool is_allowed(halfedge_descriptor h, Atomic_operation op) const
@@ -227,6 +243,16 @@ public:
     m_search->new_call();
     m_searches = 0;
     if(open_path.empty()) { m_status = GP_search_status::invalid_prefix; return std::nullopt; }
+    // The open path's own shifts are not among forbid_shifts_in_closings()' for this call.
+    struct Lift
+    {
+      Search* s;
+      ~Lift() { s->restore_shared_exclusions(); }
+    } lift{m_search.get()};
+    for(const Step& s : open_path) {
+      m_search->lift_shared_exclusion(graph().vertex(s.halfedge, Atomic_operation::shift_left));
+      m_search->lift_shared_exclusion(graph().vertex(s.halfedge, Atomic_operation::shift_right));
+    }
     for(const auto& s : forbidden_steps)
       m_search->forbid(graph().vertex(s.halfedge, s.operation));
     std::vector<std::size_t> prefix;

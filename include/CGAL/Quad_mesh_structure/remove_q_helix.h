@@ -159,9 +159,11 @@ void q_helix_corrections_for_costs(GP_operator_finder<FaceGraph, VertexPointMap>
   internal::seeded_shuffle(positions, seed);
 
   // The shifts never used, whatever the column: the helix's side halfedges (as
-  // mark_side_halfedges() marks them) and the protected ones, by increasing index (collected
-  // once; each column then skips its own halfedges). From `protected_list` if given: no
-  // pass over all halfedges per helix (on dragon that pass was 11 % of the optimizer's time).
+  // mark_side_halfedges() marks them) and the protected ones, forbidden once in the finder
+  // for all the columns (each column's own halfedges are lifted by close()). From
+  // `protected_list` if given: no pass over all halfedges per helix (on dragon that pass was
+  // 11 % of the optimizer's time). Sorting this list and building each column's forbidden
+  // steps from it were 13 % of fertility's time.
   std::vector<halfedge_descriptor> never_shifted;
   for(auto h : helix.dual_halfedges)
     for(auto s : {next(h, g), prev(h, g)}) {
@@ -173,11 +175,8 @@ void q_helix_corrections_for_costs(GP_operator_finder<FaceGraph, VertexPointMap>
   else if(!protected_halfedges.empty())
     for(auto h : halfedges(g))
       if(protected_halfedges[hid(h)]) never_shifted.push_back(h);
-  std::sort(never_shifted.begin(), never_shifted.end(),
-            [&](halfedge_descriptor a, halfedge_descriptor b) { return hid(a) < hid(b); });
-  never_shifted.erase(std::unique(never_shifted.begin(), never_shifted.end()), never_shifted.end());
-  std::vector<std::size_t> in_column; // the current column's halfedges, sorted
-  std::vector<Step> forbidden;
+  finder.forbid_shifts_in_closings(never_shifted);
+  const std::vector<Step> forbidden; // (all in never_shifted)
 
   std::vector<std::vector<halfedge_descriptor> > tried;
   std::size_t columns = 0;
@@ -200,15 +199,6 @@ void q_helix_corrections_for_costs(GP_operator_finder<FaceGraph, VertexPointMap>
         (!protected_halfedges.empty() && protected_halfedges[get(CGAL::halfedge_index, g, h)]);
     if(touches_protected)
       continue;
-    in_column.clear();
-    for(auto h : col.first) in_column.push_back(hid(h));
-    std::sort(in_column.begin(), in_column.end());
-    forbidden.clear();
-    for(auto h : never_shifted)
-      if(!std::binary_search(in_column.begin(), in_column.end(), hid(h))) {
-        forbidden.push_back(Step{h, Atomic_operation::shift_left});
-        forbidden.push_back(Step{h, Atomic_operation::shift_right});
-      }
     for(std::size_t k = 0; k < costs.size(); ++k) {
       if(costs.size() > 1 || costs[k] != cost_before) finder.set_collapse_cost(costs[k]);
       for(Atomic_operation shift : {Atomic_operation::shift_right, Atomic_operation::shift_left}) {
@@ -227,6 +217,7 @@ void q_helix_corrections_for_costs(GP_operator_finder<FaceGraph, VertexPointMap>
     }
   }
   if(finder.collapse_cost() != cost_before) finder.set_collapse_cost(cost_before);
+  finder.forbid_shifts_in_closings(std::vector<halfedge_descriptor>());
 }
 
 } // namespace internal

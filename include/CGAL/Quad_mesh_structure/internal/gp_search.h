@@ -219,13 +219,43 @@ public:
   // ---- search state management
   void new_call()
   {
-    if(++m_forbid_epoch == static_exclusion) { // wrapped around: clear once every 2^32 calls
+    if(++m_forbid_epoch >= static_exclusion - shared_window) { // wrapped around: clear once every ~2^32 calls
       for(Vstate& r : m_vs) r.forbid = 0;
       m_forbid_epoch = 1;
       mark_static_exclusions();
+      stamp_shared_exclusions();
+    } else if(!m_shared.empty() && m_forbid_epoch > m_shared_until) {
+      stamp_shared_exclusions();
     }
   }
-  void forbid(std::size_t v) { if(m_vs[v].forbid != static_exclusion) m_vs[v].forbid = m_forbid_epoch; }
+  // Never lowers a stamp: static and shared exclusions outlast the call.
+  void forbid(std::size_t v) { if(m_vs[v].forbid < m_forbid_epoch) m_vs[v].forbid = m_forbid_epoch; }
+
+  // Shared exclusions (GP_operator_finder::forbid_shifts_in_closings()): stamped with an
+  // epoch `shared_window` calls ahead, so that they hold for the calls until then without
+  // being stamped again; replacing them moves the calls' epoch past that stamp.
+  void set_shared_exclusions(std::vector<std::size_t> vs)
+  {
+    if(!m_shared.empty()) m_forbid_epoch = m_shared_until; // lifts the old ones at the next call
+    m_shared = std::move(vs);
+    if(m_forbid_epoch >= static_exclusion - 2 * shared_window) { // keep the window below the static stamp
+      for(Vstate& r : m_vs) r.forbid = 0;
+      m_forbid_epoch = 0;
+      mark_static_exclusions();
+    }
+    stamp_shared_exclusions();
+  }
+  void lift_shared_exclusion(std::size_t v)
+  {
+    if(m_shared.empty() || m_vs[v].forbid != m_shared_until) return;
+    m_vs[v].forbid = 0;
+    m_lifted.push_back(v);
+  }
+  void restore_shared_exclusions()
+  {
+    for(std::size_t v : m_lifted) m_vs[v].forbid = m_shared_until;
+    m_lifted.clear();
+  }
   // Excludes `v` from every later search (as the static exclusions).
   void exclude(std::size_t v) { m_static_ok[v] = 0; m_vs[v].forbid = static_exclusion; }
 
@@ -630,6 +660,13 @@ public:
 
 private:
   static constexpr unsigned static_exclusion = (std::numeric_limits<unsigned>::max)();
+  static constexpr unsigned shared_window = 1u << 16;
+  void stamp_shared_exclusions()
+  {
+    m_shared_until = m_forbid_epoch + shared_window;
+    for(std::size_t v : m_shared)
+      if(m_vs[v].forbid != static_exclusion) m_vs[v].forbid = m_shared_until;
+  }
   void mark_static_exclusions()
   {
     for(std::size_t v = 0; v < m_static_ok.size(); ++v)
@@ -669,6 +706,8 @@ private:
   std::vector<std::size_t> m_back_queue;
   std::size_t m_goal = 0;
   std::uint32_t m_start_face = gp_npos32;
+  std::vector<std::size_t> m_shared, m_lifted; // shared exclusions, and those lifted for a call
+  unsigned m_shared_until = 0;
   std::size_t m_last_visited = 0;
 };
 
