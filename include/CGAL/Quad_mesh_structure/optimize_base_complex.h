@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <array>
 #include <map>
+#include <unordered_map>
 #include <memory>
 #include <queue>
 #include <set>
@@ -239,9 +240,12 @@ public:
     std::size_t helices_per_round = 120;         // helices searched at most per round (cost bound)
     std::size_t lookahead_depth = 4;
     std::size_t lookahead_nodes = 40;
-    // No look-ahead on larger meshes: it found nothing on any shared mesh (seeds 0 and 1;
-    // the generated cubes need it), and on dragon (23157 quads) its 40 nodes took 22.8 s
-    // of 70.7 s.
+    // No look-ahead on larger inputs: it found nothing on any shared mesh (seeds 0 and 1;
+    // fertility seeds 0-4 with and without a quad bound: the same results without it; the
+    // generated cubes need it), and on dragon (23157 quads) its 40 nodes took 22.8 s of
+    // 70.7 s. The input's size decides, not the current one: dragon, once below 10,000
+    // quads (it ends at 4043), spent 30 % of its time in a final look-ahead that found
+    // nothing.
     std::size_t lookahead_below_faces = 10000;
     // Columns are closed preferring fewer collapses (cost 2, see
     // GP_operator_finder::set_collapse_cost()) and by the paper's shortest cycle (cost 0).
@@ -497,13 +501,31 @@ public:
     std::size_t current = 0; // its index in this round's helices
   };
 
-  static std::vector<std::size_t> helix_key(const std::vector<Halfedge_index>& hs)
+  // An order-independent hash of a helix's set of dual halfedges (splitmix64 of each index,
+  // summed): matching by sorted copies of the sets was 7 % of dragon's time.
+  static std::uint64_t helix_hash(const std::vector<Halfedge_index>& hs)
   {
-    std::vector<std::size_t> key;
-    key.reserve(hs.size());
-    for(auto h : hs) key.push_back(std::size_t(h));
-    std::sort(key.begin(), key.end());
-    return key;
+    std::uint64_t sum = std::uint64_t(hs.size()) * 0x9e3779b97f4a7c15ull;
+    for(auto h : hs) {
+      std::uint64_t x = std::uint64_t(std::size_t(h)) + 0x9e3779b97f4a7c15ull;
+      x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+      x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+      sum += x ^ (x >> 31);
+    }
+    return sum;
+  }
+  // Whether `a` and `b` (no repeats) hold the same halfedges.
+  bool same_halfedges(const std::vector<Halfedge_index>& a, const std::vector<Halfedge_index>& b)
+  {
+    if(a.size() != b.size()) return false;
+    if(++match_epoch_ == 0) { std::fill(match_stamp_.begin(), match_stamp_.end(), 0u); match_epoch_ = 1; }
+    for(auto h : a) {
+      if(std::size_t(h) >= match_stamp_.size()) match_stamp_.resize(std::size_t(h) + 1, 0u);
+      match_stamp_[std::size_t(h)] = match_epoch_;
+    }
+    for(auto h : b)
+      if(std::size_t(h) >= match_stamp_.size() || match_stamp_[std::size_t(h)] != match_epoch_) return false;
+    return true;
   }
 
   // Whether `op` shifts a halfedge flagged in `loops` or listed in `sorted_extra` (what the
@@ -526,20 +548,24 @@ public:
   // successor in helix order) and is searched with fewer columns. A new one gets a new record.
   void match_helices(const Mesh& m, const std::vector<Helix>& helices)
   {
-    std::map<std::vector<std::size_t>, std::size_t> known;
+    std::unordered_map<std::uint64_t, std::vector<std::size_t> > known; // hash -> records, ascending
     std::vector<std::size_t> previous;
     for(std::size_t r = 0; r < records_.size(); ++r)
       if(records_[r].alive) {
         previous.push_back(r);
-        if(records_[r].intact) known.emplace(helix_key(records_[r].halfedges), r);
+        if(records_[r].intact) known[helix_hash(records_[r].halfedges)].push_back(r);
         records_[r].alive = false;
       }
     std::vector<std::size_t> unmatched;
     for(std::size_t i = 0; i < helices.size(); ++i) {
-      auto it = known.find(helix_key(helices[i].dual_halfedges));
-      if(it != known.end()) {
-        records_[it->second].alive = true;
-        records_[it->second].current = i;
+      std::size_t match = (std::numeric_limits<std::size_t>::max)();
+      auto it = known.find(helix_hash(helices[i].dual_halfedges));
+      if(it != known.end())
+        for(std::size_t r : it->second)
+          if(same_halfedges(records_[r].halfedges, helices[i].dual_halfedges)) { match = r; break; }
+      if(match != (std::numeric_limits<std::size_t>::max)()) {
+        records_[match].alive = true;
+        records_[match].current = i;
       } else unmatched.push_back(i);
     }
     std::map<std::size_t, std::size_t> heir; // previous record -> the record taking its entries
@@ -979,6 +1005,8 @@ private:
   std::vector<char> blocked_; // vertices near this round's applied operators
   std::vector<char> touched_; // vertices near the operators applied since the last smoothing
   std::vector<Halfedge_index> loop_list_; // the halfedges loop_protection() flagged
+  std::vector<unsigned> match_stamp_;     // same_halfedges()
+  unsigned match_epoch_ = 0;
   bool whole_mesh_changed_ = false;
   Patch_counter<Point> patch_counter_;
 };
@@ -1153,6 +1181,7 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
     Mesh best = pm;
     std::size_t best_patches = patches, best_operations = 0;
     report.trajectory.push_back({0, pm.number_of_faces(), patches});
+    const std::size_t input_faces = pm.number_of_faces();
     CGAL::Real_timer timer;
     typedef internal::Base_complex_optimizer<Point, std::remove_reference_t<decltype(visitor)> > Optimizer;
     typename Optimizer::Settings settings;
@@ -1200,7 +1229,7 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
         optimizer.apply_disjoint(pm, patches, report.operations, max_ops, applied);
       } else {
         // Stuck: look for lossless operators through worse states to a better one.
-        if(pm.number_of_faces() >= settings.lookahead_below_faces)
+        if(input_faces >= settings.lookahead_below_faces)
           break;
         std::vector<typename Optimizer::Evaluated> path;
         std::shared_ptr<Mesh> found;
