@@ -882,6 +882,70 @@ TEST(GPSearch, ClosingPartialBandRingsOnTheShiftedCube)
   EXPECT_GT(closed, 0u);
 }
 
+// forbid_shifts_in_closings() once must close every open path as passing the same shifts,
+// minus the path's own halfedges, to each close() does (the optimizer's helix columns).
+TEST(GPSearch, SharedForbiddenShiftsCloseAsForbiddenSteps)
+{
+  Mesh m;
+  if(!load("fertility_3357q.off", m)) return;
+  std::vector<halfedge_descriptor> hs;
+  for(halfedge_descriptor h : halfedges(m)) hs.push_back(h);
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<std::size_t> pick(0, hs.size() - 1);
+  QMS::GP_operator_finder<Mesh> per_call(m), shared(m), unconstrained(m);
+  std::size_t found = 0, compared = 0, changed = 0;
+  for(int round = 0; round < 3; ++round) {
+    std::vector<halfedge_descriptor> forbidden_halfedges;
+    for(int i = 0; i < 2000; ++i) forbidden_halfedges.push_back(hs[pick(rng)]);
+    std::vector<std::vector<Step> > paths;
+    for(int i = 0; i < 30; ++i) {
+      paths.push_back(build_path(m, hs[pick(rng)], {{QMS::Turn::straight, i % 2 ? Op::shift_left : Op::shift_right, 4}}));
+      // Some paths run over forbidden halfedges: close() must lift those for its own path.
+      if(i % 3 == 0)
+        for(const Step& s : paths.back()) forbidden_halfedges.push_back(s.halfedge);
+    }
+    shared.forbid_shifts_in_closings(forbidden_halfedges);
+    for(const auto& D : paths) {
+      std::vector<Step> forbidden;
+      for(halfedge_descriptor h : forbidden_halfedges) {
+        bool own = false;
+        for(const Step& s : D) own = own || s.halfedge == h;
+        if(own) continue;
+        forbidden.push_back(Step{h, Op::shift_left});
+        forbidden.push_back(Step{h, Op::shift_right});
+      }
+      const auto a = per_call.close(D, forbidden);
+      const auto b = shared.close(D, std::vector<Step>());
+      const auto c = unconstrained.close(D, std::vector<Step>());
+      if(bool(c) != bool(b) || (c && c->steps.size() != b->steps.size())) ++changed;
+      ++compared;
+      ASSERT_EQ(bool(a), bool(b));
+      EXPECT_EQ(per_call.last_status(), shared.last_status());
+      if(!a) continue;
+      ++found;
+      ASSERT_EQ(a->steps.size(), b->steps.size());
+      for(std::size_t i = 0; i < a->steps.size(); ++i) {
+        EXPECT_EQ(a->steps[i].halfedge, b->steps[i].halfedge);
+        EXPECT_EQ(a->steps[i].operation, b->steps[i].operation);
+      }
+    }
+  }
+  // Lifted: the same closings as a finder that never forbade anything.
+  shared.forbid_shifts_in_closings(std::vector<halfedge_descriptor>());
+  QMS::GP_operator_finder<Mesh> fresh(m);
+  for(int i = 0; i < 20; ++i) {
+    const auto D = build_path(m, hs[pick(rng)], {{QMS::Turn::straight, Op::shift_right, 4}});
+    const auto a = fresh.close(D, std::vector<Step>());
+    const auto b = shared.close(D, std::vector<Step>());
+    ASSERT_EQ(bool(a), bool(b));
+    if(a) EXPECT_EQ(a->steps.size(), b->steps.size());
+  }
+  std::printf("[gp] shared forbidden shifts: %zu of %zu closings found, all equal; %zu differ from the unconstrained ones\n",
+              found, compared, changed);
+  EXPECT_GT(found, 10u);
+  EXPECT_GT(changed, 5u); // the forbidden shifts matter
+}
+
 // ---------------------------------------------------------------------------------------
 // Poly-chord collapse
 // ---------------------------------------------------------------------------------------
