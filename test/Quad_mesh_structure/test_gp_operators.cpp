@@ -946,6 +946,47 @@ TEST(GPSearch, SharedForbiddenShiftsCloseAsForbiddenSteps)
   EXPECT_GT(changed, 5u); // the forbidden shifts matter
 }
 
+// Goal-directed (A*) closing finds cycles as cheap as Dijkstra's, and valid GP-operators.
+TEST(GPSearch, GoalDirectedClosingsCostWhatDijkstrasCost)
+{
+  Mesh m;
+  if(!load("fertility_3357q.off", m)) return;
+  const Snapshot before = snapshot(m);
+  std::vector<halfedge_descriptor> hs;
+  for(halfedge_descriptor h : halfedges(m)) hs.push_back(h);
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<std::size_t> pick(0, hs.size() - 1);
+  QMS::GP_operator_finder<Mesh> dijkstra(m), astar(m);
+  dijkstra.set_collapse_cost(2);
+  astar.set_collapse_cost(2);
+  astar.set_goal_directed(true);
+  auto cost = [](const QMS::GP_operator<Mesh>& op, std::size_t from) {
+    std::size_t c = 0;
+    for(std::size_t i = from; i < op.steps.size(); ++i) c += op.steps[i].operation == Op::collapse ? 3 : 1;
+    return c;
+  };
+  std::size_t compared = 0, executed = 0;
+  for(int i = 0; i < 60; ++i) {
+    const auto D = build_path(m, hs[pick(rng)], {{QMS::Turn::straight, i % 2 ? Op::shift_left : Op::shift_right, 3}});
+    const auto a = dijkstra.close(D, std::vector<Step>());
+    const auto b = astar.close(D, std::vector<Step>());
+    if(a && b && a->number_of_searches == 1 && b->number_of_searches == 1) {
+      ++compared; // the cheapest closing either way
+      EXPECT_EQ(cost(*a, D.size()), cost(*b, D.size()));
+    }
+    if(b) {
+      EXPECT_TRUE(is_automaton_cycle(m, b->steps));
+      Mesh c = m;
+      const auto r = QMS::execute_gp_operator(c, *b);
+      ASSERT_TRUE(r) << QMS::to_string(r.status);
+      EXPECT_EQ(check_result(c, before, b->predicted_removed_faces), "");
+      ++executed;
+    }
+  }
+  std::printf("[gp] goal-directed closings: %zu executed, %zu costs compared\n", executed, compared);
+  EXPECT_GT(compared, 20u);
+}
+
 // ---------------------------------------------------------------------------------------
 // Poly-chord collapse
 // ---------------------------------------------------------------------------------------

@@ -188,6 +188,12 @@ public:
   /// The extra cost of a collapse step (see `set_collapse_cost()`).
   double collapse_cost() const { return m_search->collapse_cost(); }
 
+  /// Makes the cost-weighted searches of `set_collapse_cost()` (bucket queue) goal-directed:
+  /// A* with the number of faces between a vertex and the goal as the lower bound of the
+  /// cost left. The cycles cost the same; ties may go another way. Pays on large meshes,
+  /// whose searches reach far (default `false`).
+  void set_goal_directed(bool b) { m_search->set_goal_directed(b); }
+
   /// Forbids shifting `h` (both shift states) in every later search of this finder, as if
   /// passed to every `close()` among the forbidden steps, without the cost of passing it.
   void forbid_shifts_always(halfedge_descriptor h)

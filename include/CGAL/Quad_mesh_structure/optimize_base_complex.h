@@ -274,6 +274,15 @@ public:
     // Measured on dragon (23157 quads, 1079 helices): 120 -> 5380 quads / 1985 patches in
     // 168 s, 40 -> 5041 / 1947 in 75 s, 20 -> 4521 / 1779 in 68 s, 10 -> 4184 / 1606 in 74 s.
     std::size_t large_mesh_helices_per_round = 10;
+    // Inputs with at least this many faces are searched goal-directed
+    // (GP_operator_finder::set_goal_directed()) throughout. Dragon (23157 quads), seeds 0-2:
+    // 4366 / 1732, 4901 / 1901, 4871 / 1969 (quads / patches) against 4043 / 1523,
+    // 4962 / 1964, 5092 / 1994 with Dijkstra, and 302 M vertices reached instead of 526 M
+    // (seed 0); switching back to Dijkstra once below 10,000 quads ended at 1911, 2018, 2010
+    // patches. Fertility (3357) reaches as many vertices with it, is 25 % slower for the face
+    // search, and got worse over seeds 0-4 at >= 2387 quads (mean 713 patches against 612).
+    std::size_t goal_directed_from_faces = 10000;
+    bool goal_directed = false; // set from the input's size
   };
 
   Base_complex_optimizer(const Settings& s, Visitor& v, Base_complex_optimization_report& r)
@@ -438,6 +447,7 @@ public:
     std::size_t improving_helices = 0;
     GP_operator_finder<Mesh> finder(m, gp_parameters(m));
     finder.set_collapse_cost(settings_.collapse_cost);
+    finder.set_goal_directed(settings_.goal_directed);
     finder.set_maximum_number_of_searches(settings_.searches_per_closing);
     protect_loops(finder);
     std::size_t tried = 0;
@@ -630,6 +640,7 @@ public:
       if(!finder) {
         finder.reset(new GP_operator_finder<Mesh>(m, gp_parameters(m)));
         finder->set_collapse_cost(settings_.collapse_cost);
+        finder->set_goal_directed(settings_.goal_directed);
         finder->set_maximum_number_of_searches(settings_.searches_per_closing);
         protect_loops(*finder);
       }
@@ -1189,6 +1200,7 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
     settings.face_weight = choose_parameter(get_parameter(np, internal_np::face_loss_weight), 0.0);
     settings.seed = seed;
     settings.minimum_faces = choose_parameter(get_parameter(np, internal_np::minimum_number_of_faces), std::size_t(0));
+    settings.goal_directed = pm.number_of_faces() >= settings.goal_directed_from_faces;
     Optimizer optimizer(settings, visitor, report);
     std::set<std::vector<long> > visited; // states the look-ahead went through
 

@@ -163,6 +163,20 @@ public:
     for(halfedge_descriptor h : halfedges(*c.g))
       if(!is_border(h, *c.g))
         m_face_of_halfedge[c.hi(h)] = std::uint32_t(c.fi(face(h, *c.g)));
+    // Face adjacency across interior edges (CSR), for the lower bound of the A* closing.
+    m_fadj_begin.assign(c.nf + 1, 0);
+    for(face_descriptor f : faces(*c.g))
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, *c.g), *c.g))
+        if(!is_border(opposite(h, *c.g), *c.g)) ++m_fadj_begin[c.fi(f) + 1];
+    for(std::size_t i = 0; i < c.nf; ++i) m_fadj_begin[i + 1] += m_fadj_begin[i];
+    m_fadj.assign(m_fadj_begin[c.nf], 0);
+    for(face_descriptor f : faces(*c.g)) {
+      std::uint32_t k = m_fadj_begin[c.fi(f)];
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, *c.g), *c.g))
+        if(!is_border(opposite(h, *c.g), *c.g)) m_fadj[k++] = std::uint32_t(c.fi(face(opposite(h, *c.g), *c.g)));
+    }
+    m_fd_stamp.assign(c.nf, 0);
+    m_fd.assign(c.nf, 0);
   }
 
   const Graph& graph() const { return m_c.smg; }
@@ -416,6 +430,50 @@ public:
   {
     return 1u + (Graph::operation(target) == Atomic_operation::collapse ? m_icost : 0u);
   }
+  // ---- A* (Hart, Nilsson, Raphael 1968) lower bound: every transition enters an adjacent
+  // face and costs at least 1, so the number of faces between a vertex's face and the goal's
+  // is a consistent lower bound of the cost left. Computed by a breadth-first search over
+  // faces from the goal's face, expanded lazily (only as far as the closing asks) and kept
+  // for every search towards the same face (the restarts of one closing). Measured on the
+  // optimizer: dragon (23157 quads) reached 302 M instead of 526 M vertices; fertility
+  // (3357) about as many as Dijkstra, the face search then costing 25 % more time.
+  void aim_at(std::uint32_t goal_face)
+  {
+    if(goal_face == m_fd_source && m_fd_stamp[goal_face] == m_fd_epoch) return;
+    std::vector<unsigned>* arrays[] = {&m_fd_stamp};
+    m_fd_epoch = m_fd_epoch_counter.next(arrays, 1);
+    m_fd_source = goal_face;
+    m_fd_queue.clear();
+    m_fd_head = 0;
+    m_fd_stamp[goal_face] = m_fd_epoch;
+    m_fd[goal_face] = 0;
+    m_fd_queue.push_back(goal_face);
+  }
+  // Whether the cost-weighted searches are goal-directed (A*) or plain Dijkstra (the same
+  // costs; other ties).
+  void set_goal_directed(bool b) { m_astar = b; }
+  // Faces between v's face and the goal's; no_distance if none leads there.
+  unsigned lower_bound_to_goal(std::size_t v)
+  {
+    const std::uint32_t F = m_face_of_halfedge[v / 3];
+    if(F == gp_npos32) return no_distance;
+    while(m_fd_stamp[F] != m_fd_epoch) {
+      if(m_fd_head == m_fd_queue.size()) return no_distance;
+      const std::uint32_t f = m_fd_queue[m_fd_head++];
+      for(std::uint32_t k = m_fadj_begin[f]; k < m_fadj_begin[f + 1]; ++k) {
+        const std::uint32_t n = m_fadj[k];
+        if(m_fd_stamp[n] == m_fd_epoch) continue;
+        m_fd_stamp[n] = m_fd_epoch;
+        m_fd[n] = m_fd[f] + 1;
+        m_fd_queue.push_back(n);
+      }
+    }
+    return m_fd[F];
+  }
+
+  // Buckets by g + lower bound (A*; without the bound, Dial's Dijkstra). With a consistent
+  // bound the keys popped never decrease and a step raises the key by at most its weight
+  // + 1, so icost + 3 buckets in a ring hold every live entry.
   struct Bucket_buffer
   {
     typedef std::size_t value_type;
@@ -428,7 +486,9 @@ public:
     void push(std::size_t v)
     {
       const unsigned d = s->idistance(v);
-      bucket(d).emplace_back(v, d);
+      const unsigned lb = s->m_astar ? s->lower_bound_to_goal(v) : 0u;
+      if(lb == no_distance) return; // the goal's face is out of reach
+      bucket(d + lb).emplace_back(v, d);
       ++count;
     }
     // Moves to the closest live entry (weights are below the number of buckets, so the
@@ -457,9 +517,10 @@ public:
     std::size_t* last = nullptr;
     bool* done = nullptr;
     template <class G>
-    void examine_vertex(std::size_t u, const G&) const
+    void examine_vertex(std::size_t, const G&) const
     {
-      if(s->idistance(u) >= *best) *done = true; // nothing closer is left: the way in is the cheapest
+      // The key popped bounds every way in left from below: the best one found is the cheapest.
+      if(q->current >= *best) *done = true;
     }
     template <class E, class G>
     void examine_edge(const E& e, const G&) const
@@ -489,7 +550,8 @@ public:
   bool bucket_cheapest_path(std::size_t src, std::size_t goal, std::vector<std::size_t>& path)
   {
     new_search_epoch();
-    m_buckets.resize(m_icost + 2);
+    if(m_astar) aim_at(m_start_face);
+    m_buckets.resize(m_icost + 3);
     for(auto& b : m_buckets) b.clear();
     unsigned best = (std::numeric_limits<unsigned>::max)();
     std::size_t last = gp_npos;
@@ -700,6 +762,15 @@ private:
   std::vector<std::uint8_t> m_fv_count, m_pe_count;
   std::vector<std::uint32_t> m_fv_entry, m_pe_entry;
   std::vector<std::uint32_t> m_face_of_halfedge;
+  // A* lower bound (aim_at(), lower_bound_to_goal())
+  bool m_astar = false;
+  std::vector<std::uint32_t> m_fadj_begin, m_fadj;
+  std::vector<unsigned> m_fd_stamp;
+  std::vector<std::uint32_t> m_fd, m_fd_queue;
+  Epoch m_fd_epoch_counter;
+  unsigned m_fd_epoch = 0;
+  std::uint32_t m_fd_source = gp_npos32;
+  std::size_t m_fd_head = 0;
   std::vector<std::size_t> m_queue;
   std::vector<unsigned> m_back_stamp; // goal_unreachable(): vertices met, by epoch
   unsigned m_back_epoch = 0;
