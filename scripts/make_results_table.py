@@ -131,11 +131,24 @@ def main():
                     help="what the CLI binary was built from (e.g. 'commit abc1234, clean'); the script "
                          "only sees the repository's state when it writes the table")
     ap.add_argument("--extra-optimize-args", default="", help="passed to every optimize call")
+    ap.add_argument("--allow-stale-cli", action="store_true",
+                    help="run even if a header or the tool's source is newer than the CLI binary")
     args = ap.parse_args()
 
     cli = os.path.abspath(args.cli)
     if not os.access(cli, os.X_OK):
         sys.exit("not an executable: %s (build the quad_mesh_structure target or pass --cli)" % cli)
+    # A table must describe the sources it names: the doc/results.md written at f8c3bae came from a
+    # binary with the previous commit's results. Refuse a CLI older than the headers and the tool.
+    built = os.path.getmtime(cli)
+    newer = []
+    for top in ("include", "tools"):
+        for d, _, files in os.walk(os.path.join(REPO, top)):
+            newer += [os.path.join(d, f) for f in files
+                      if f.endswith((".h", ".cpp")) and os.path.getmtime(os.path.join(d, f)) > built]
+    if newer and not args.allow_stale_cli:
+        sys.exit("the CLI %s is older than %d source file(s), e.g. %s: rebuild it (or pass --allow-stale-cli)"
+                 % (cli, len(newer), os.path.relpath(newer[0], REPO)))
     cube_tool = args.cube_tool or os.path.join(os.path.dirname(cli), "tool_make_cubes")
 
     work = tempfile.mkdtemp(prefix="qms_results_")
