@@ -20,10 +20,10 @@
 #include <algorithm>
 #include <array>
 #include <map>
-#include <unordered_map>
 #include <memory>
 #include <queue>
 #include <set>
+#include <unordered_map>
 #include <type_traits>
 #include <limits>
 #include <stdexcept>
@@ -320,9 +320,13 @@ public:
     for(std::size_t i : list) loop_list_.push_back(Halfedge_index(typename Mesh::size_type(i)));
     return marks;
   }
-  // No search of `finder` shifts what loop_protection() flagged last.
-  void protect_loops(GP_operator_finder<Mesh>& finder) const
+  // The settings' search options, and no search of `finder` shifts what loop_protection()
+  // flagged last.
+  void configure(GP_operator_finder<Mesh>& finder) const
   {
+    finder.set_collapse_cost(settings_.collapse_cost);
+    finder.set_goal_directed(settings_.goal_directed);
+    finder.set_maximum_number_of_searches(settings_.searches_per_closing);
     for(Halfedge_index h : loop_list_) finder.forbid_shifts_always(h);
   }
 
@@ -357,7 +361,7 @@ public:
     std::vector<std::size_t> added;
     bundle_and_protection(m, lines, helices, helix, protected_loops, region, protect, &added);
     // The protected halfedges as a list; the loops' ones are excluded in `finder` already
-    // (protect_loops()).
+    // (configure()).
     std::vector<Halfedge_index> protect_list;
     for(std::size_t i : added) protect_list.push_back(Halfedge_index(typename Mesh::size_type(i)));
     CGAL::Real_timer timer;
@@ -446,10 +450,7 @@ public:
     std::vector<Evaluated> out;
     std::size_t improving_helices = 0;
     GP_operator_finder<Mesh> finder(m, gp_parameters(m));
-    finder.set_collapse_cost(settings_.collapse_cost);
-    finder.set_goal_directed(settings_.goal_directed);
-    finder.set_maximum_number_of_searches(settings_.searches_per_closing);
-    protect_loops(finder);
+    configure(finder);
     std::size_t tried = 0;
     const std::size_t bound = m.number_of_faces() >= settings_.several_operators_from_faces
                                 ? settings_.large_mesh_helices_per_round : settings_.helices_per_round;
@@ -639,10 +640,7 @@ public:
     auto the_finder = [&]() -> GP_operator_finder<Mesh>& {
       if(!finder) {
         finder.reset(new GP_operator_finder<Mesh>(m, gp_parameters(m)));
-        finder->set_collapse_cost(settings_.collapse_cost);
-        finder->set_goal_directed(settings_.goal_directed);
-        finder->set_maximum_number_of_searches(settings_.searches_per_closing);
-        protect_loops(*finder);
+        configure(*finder);
       }
       return *finder;
     };
@@ -1200,7 +1198,7 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
     settings.face_weight = choose_parameter(get_parameter(np, internal_np::face_loss_weight), 0.0);
     settings.seed = seed;
     settings.minimum_faces = choose_parameter(get_parameter(np, internal_np::minimum_number_of_faces), std::size_t(0));
-    settings.goal_directed = pm.number_of_faces() >= settings.goal_directed_from_faces;
+    settings.goal_directed = input_faces >= settings.goal_directed_from_faces;
     Optimizer optimizer(settings, visitor, report);
     std::set<std::vector<long> > visited; // states the look-ahead went through
 

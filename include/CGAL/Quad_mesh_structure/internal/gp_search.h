@@ -163,20 +163,6 @@ public:
     for(halfedge_descriptor h : halfedges(*c.g))
       if(!is_border(h, *c.g))
         m_face_of_halfedge[c.hi(h)] = std::uint32_t(c.fi(face(h, *c.g)));
-    // Face adjacency across interior edges (CSR), for the lower bound of the A* closing.
-    m_fadj_begin.assign(c.nf + 1, 0);
-    for(face_descriptor f : faces(*c.g))
-      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, *c.g), *c.g))
-        if(!is_border(opposite(h, *c.g), *c.g)) ++m_fadj_begin[c.fi(f) + 1];
-    for(std::size_t i = 0; i < c.nf; ++i) m_fadj_begin[i + 1] += m_fadj_begin[i];
-    m_fadj.assign(m_fadj_begin[c.nf], 0);
-    for(face_descriptor f : faces(*c.g)) {
-      std::uint32_t k = m_fadj_begin[c.fi(f)];
-      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, *c.g), *c.g))
-        if(!is_border(opposite(h, *c.g), *c.g)) m_fadj[k++] = std::uint32_t(c.fi(face(opposite(h, *c.g), *c.g)));
-    }
-    m_fd_stamp.assign(c.nf, 0);
-    m_fd.assign(c.nf, 0);
   }
 
   const Graph& graph() const { return m_c.smg; }
@@ -451,7 +437,26 @@ public:
   }
   // Whether the cost-weighted searches are goal-directed (A*) or plain Dijkstra (the same
   // costs; other ties).
-  void set_goal_directed(bool b) { m_astar = b; }
+  void set_goal_directed(bool b)
+  {
+    m_astar = b;
+    if(!b || !m_fadj_begin.empty()) return;
+    // Face adjacency across interior edges (CSR), built only for a goal-directed finder.
+    const Context& c = m_c;
+    m_fadj_begin.assign(c.nf + 1, 0);
+    for(face_descriptor f : faces(*c.g))
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, *c.g), *c.g))
+        if(!is_border(opposite(h, *c.g), *c.g)) ++m_fadj_begin[c.fi(f) + 1];
+    for(std::size_t i = 0; i < c.nf; ++i) m_fadj_begin[i + 1] += m_fadj_begin[i];
+    m_fadj.assign(m_fadj_begin[c.nf], 0);
+    for(face_descriptor f : faces(*c.g)) {
+      std::uint32_t k = m_fadj_begin[c.fi(f)];
+      for(halfedge_descriptor h : halfedges_around_face(halfedge(f, *c.g), *c.g))
+        if(!is_border(opposite(h, *c.g), *c.g)) m_fadj[k++] = std::uint32_t(c.fi(face(opposite(h, *c.g), *c.g)));
+    }
+    m_fd_stamp.assign(c.nf, 0);
+    m_fd.assign(c.nf, 0);
+  }
   // Faces between v's face and the goal's; no_distance if none leads there.
   unsigned lower_bound_to_goal(std::size_t v)
   {
