@@ -14,6 +14,7 @@ find_package(CGAL 5.5 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED)
 include(CGAL_Eigen3_support)
 find_package(Boost REQUIRED COMPONENTS graph)
+find_package(Threads REQUIRED) # the optimizer's number_of_threads (std::thread)
 
 option(QMS_BUILD_TOOLS "Build the quad_mesh_structure command-line tool" ON)
 option(QMS_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
@@ -28,7 +29,7 @@ target_include_directories(Quad_mesh_structure INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_compile_features(Quad_mesh_structure INTERFACE cxx_std_17)
-target_link_libraries(Quad_mesh_structure INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+target_link_libraries(Quad_mesh_structure INTERFACE CGAL::CGAL CGAL::Eigen3_support Threads::Threads)
 
 if(QMS_BUILD_TOOLS)
   add_subdirectory(tools)

@@ -61,7 +61,7 @@ for f in sorted(glob.glob(os.path.join(out, "bench_*.json"))):
         secs = b["real_time"] * scale
         cpu = b["cpu_time"] * scale
         rows[b["name"]] = dict(b, seconds=secs, cpu_seconds=cpu)
-        keys = [k for k in ("quads", "quads_in", "quads_out", "patches", "patches_in", "patches_out",
+        keys = [k for k in ("threads", "quads", "quads_in", "quads_out", "patches", "patches_in", "patches_out",
                             "operations", "s_per_op", "us_per_quad", "median_us", "p95_us", "peak_MiB")
                 if k in b]
         extra = " ".join("%s=%.4g" % (k, b[k]) for k in keys)
@@ -79,12 +79,13 @@ def secs(r):
 def line(what, measured, target, ok):
     print("%-46s %-34s %-18s %s" % (what, measured, target,
                                     "-" if ok is None else ("met" if ok else "MISSED")))
-r = find("BM_Optimizer_Fertility")
-line("fertility_3357q full optimization", secs(r[0]) if r else "not run", "<= 1 s",
-     (r[0]["seconds"] <= 1) if r else None)
-r = [x for x in find("BM_Optimizer_Dragon_Full/0")]
-line("dragon_qex_23157q full optimization", secs(r[0]) if r else "not run", "<= 10 s",
-     (r[0]["seconds"] <= 10) if r else None)
+# One line per thread count (the optimizer's number_of_threads; the same result with any).
+for r in sorted(find("BM_Optimizer_Fertility/"), key=lambda x: x.get("threads", 1)) or [None]:
+    line("fertility_3357q full optimization" + (", %d thread(s)" % r.get("threads", 1) if r else ""),
+         secs(r) if r else "not run", "<= 1 s", (r["seconds"] <= 1) if r else None)
+for r in sorted(find("BM_Optimizer_Dragon_Full/0/"), key=lambda x: x.get("threads", 1)) or [None]:
+    line("dragon_qex_23157q full optimization" + (", %d thread(s)" % r.get("threads", 1) if r else ""),
+         secs(r) if r else "not run", "<= 10 s", (r["seconds"] <= 10) if r else None)
 bc = find("BM_BaseComplex_Dragon")
 worst = max((x["us_per_quad"] for x in bc if "us_per_quad" in x), default=None)
 line("base-complex extraction (worst dragon level)", "%.3g us/quad" % worst if worst is not None else "not run",
@@ -97,8 +98,8 @@ else:
     line("1.48M-quad dragon full optimization", "not run (QMS_BENCH_HUGE=1)", "<= 300 s, 4096 MiB", None)
 caps = sorted(find("BM_Optimizer_Dragon_Capped"), key=lambda x: x.get("quads_in", 0))
 for x in caps:
-    print("  capped dragon %8d quads: %d operations, %.3g s per operation, peak %.0f MiB" %
-          (x.get("quads_in", 0), x.get("operations", 0), x.get("s_per_op", 0), x.get("peak_MiB", -1)))
+    print("  capped dragon %8d quads, %d thread(s): %d operations, %.3g s per operation, peak %.0f MiB" %
+          (x.get("quads_in", 0), x.get("threads", 1), x.get("operations", 0), x.get("s_per_op", 0), x.get("peak_MiB", -1)))
 EOF
 echo "JSON in $OUT_DIR"
 exit $status

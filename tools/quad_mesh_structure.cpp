@@ -34,6 +34,7 @@
 #include <iostream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace QMS = CGAL::Quad_mesh_structure;
@@ -52,13 +53,15 @@ const char* usage_text =
   "  quad_mesh_structure base-complex MESH OUT [--patches OUT.ply] [--feature-angle DEG] [--repair]\n"
   "  quad_mesh_structure optimize IN OUT [--json FILE|-] [--feature-angle DEG] [--allow-singularity-merges]\n"
   "                     [--smoothing-iterations N] [--seed N] [--max-operations N] [--face-loss-weight W]\n"
-  "                     [--min-faces N] [--quiet]\n"
+  "                     [--min-faces N] [--threads N] [--quiet]\n"
   "  quad_mesh_structure demo [--output-dir DIR]\n"
   "MESH: an all-quad OFF, OBJ or PLY file. --repair orients flipped faces and drops isolated\n"
   "vertices instead of rejecting the file. --feature-angle marks edges whose dihedral angle\n"
   "exceeds DEG degrees as features (extra patch borders, reported beside the plain figures;\n"
   "never shifted nor merged by optimize). --helices writes the minimal q-helices as polylines\n"
-  "(CGAL .polylines.txt) and lists them (pitch, turn length, length, winding number) on stdout.\n";
+  "(CGAL .polylines.txt) and lists them (pitch, turn length, length, winding number) on stdout.\n"
+  "--threads: threads of optimize (default: the cores of this machine); the result is the same\n"
+  "with any number.\n";
 
 // Command-line arguments: positionals and --options with or without a value.
 struct Args
@@ -356,6 +359,9 @@ Optimize_result optimize_mesh(Mesh& m, Mesh::Property_map<Mesh::Edge_index, bool
                                                        : (std::numeric_limits<std::size_t>::max)();
   const double w = a.has("--face-loss-weight") ? parse_double(a.get("--face-loss-weight"), "--face-loss-weight") : 0.0;
   const std::size_t min_faces = a.has("--min-faces") ? parse_count(a.get("--min-faces"), "--min-faces") : 0;
+  const unsigned threads = a.has("--threads") ? unsigned(parse_count(a.get("--threads"), "--threads"))
+                                              : (std::max)(1u, std::thread::hardware_concurrency());
+  if(threads == 0) throw Usage_error("--threads takes a positive number");
   Optimize_result r;
   r.report = QMS::optimize_base_complex(m,
     QMS::parameters::edge_is_feature_map(efm,
@@ -364,7 +370,8 @@ Optimize_result optimize_mesh(Mesh& m, Mesh::Property_map<Mesh::Edge_index, bool
     QMS::parameters::maximum_number_of_operations(max_ops,
     QMS::parameters::face_loss_weight(w,
     QMS::parameters::minimum_number_of_faces(min_faces,
-    CGAL::parameters::random_seed(seed).visitor(std::ref(visitor)))))))));
+    QMS::parameters::number_of_threads(threads,
+    CGAL::parameters::random_seed(seed).visitor(std::ref(visitor))))))))));
   r.hausdorff_relative = QMS::relative_Hausdorff_distance(input, m);
   r.jacobian = QMS::scaled_jacobian_statistics(m);
   return r;
@@ -409,7 +416,7 @@ int cmd_optimize(int argc, char** argv)
 {
   const Args a = parse(argc, argv, 2, {"--repair", "--allow-singularity-merges", "--quiet"},
                        {"--json", "--feature-angle", "--smoothing-iterations", "--seed", "--max-operations",
-                        "--face-loss-weight", "--min-faces"});
+                        "--face-loss-weight", "--min-faces", "--threads"});
   if(a.positional.size() != 2) throw Usage_error("optimize takes IN and OUT");
   Mesh m;
   read_mesh(a.positional[0], m, a.has("--repair"));

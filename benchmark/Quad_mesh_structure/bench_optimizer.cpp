@@ -26,7 +26,8 @@ namespace {
 
 const std::size_t dragon_operation_cap = 20;
 
-void optimize(benchmark::State& state, const Mesh& input, std::size_t max_ops)
+// `threads`: the optimizer's number_of_threads (the same result with any number).
+void optimize(benchmark::State& state, const Mesh& input, std::size_t max_ops, unsigned threads = 1)
 {
   QMS::Base_complex_optimization_report report;
   double total_seconds = 0;
@@ -36,7 +37,8 @@ void optimize(benchmark::State& state, const Mesh& input, std::size_t max_ops)
     std::unique_ptr<Mesh> m(new Mesh(input));
     state.ResumeTiming();
     report = QMS::optimize_base_complex(*m,
-      QMS::parameters::maximum_number_of_operations(max_ops, CGAL::parameters::random_seed(0)));
+      QMS::parameters::maximum_number_of_operations(max_ops, QMS::parameters::number_of_threads(threads,
+        CGAL::parameters::random_seed(0))));
     benchmark::DoNotOptimize(report.operations);
     total_seconds += report.seconds;
     total_ops += report.operations;
@@ -44,6 +46,7 @@ void optimize(benchmark::State& state, const Mesh& input, std::size_t max_ops)
     m.reset(); // destruction outside the timed region too
     state.ResumeTiming();
   }
+  state.counters["threads"] = double(threads);
   state.counters["quads_in"] = double(report.input.faces);
   state.counters["quads_out"] = double(report.output.faces);
   state.counters["patches_in"] = double(report.input.base_complex.number_of_patches);
@@ -69,25 +72,29 @@ void BM_Optimizer_Smoke_ShiftedCube(benchmark::State& state)
 }
 BENCHMARK(BM_Optimizer_Smoke_ShiftedCube)->Unit(benchmark::kMillisecond);
 
+// range(0) = threads
 void BM_Optimizer_Fertility(benchmark::State& state)
 {
-  optimize(state, qms_bench::shared_mesh("fertility_3357q.off"), (std::numeric_limits<std::size_t>::max)());
+  optimize(state, qms_bench::shared_mesh("fertility_3357q.off"), (std::numeric_limits<std::size_t>::max)(),
+           unsigned(state.range(0)));
 }
-BENCHMARK(BM_Optimizer_Fertility)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Optimizer_Fertility)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond);
 
-// range(0) = Catmull-Clark levels (0: 23157, 1: 92628, 2: 370512 quads)
+// range(0) = Catmull-Clark levels (0: 23157, 1: 92628, 2: 370512 quads), range(1) = threads
 void BM_Optimizer_Dragon_Capped(benchmark::State& state)
 {
-  optimize(state, qms_bench::subdivided_dragon(int(state.range(0))), dragon_operation_cap);
+  optimize(state, qms_bench::subdivided_dragon(int(state.range(0))), dragon_operation_cap, unsigned(state.range(1)));
 }
-BENCHMARK(BM_Optimizer_Dragon_Capped)->Arg(0)->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Optimizer_Dragon_Capped)->Args({0, 1})->Args({0, 2})->Args({1, 2})->Args({2, 2})
+  ->Iterations(1)->Unit(benchmark::kMillisecond);
 
-// Uncapped: the "dragon_qex_23157q in <= 10 s" target.
+// Uncapped: the "dragon_qex_23157q in <= 10 s" target. range(0) = levels, range(1) = threads
 void BM_Optimizer_Dragon_Full(benchmark::State& state)
 {
-  optimize(state, qms_bench::subdivided_dragon(int(state.range(0))), (std::numeric_limits<std::size_t>::max)());
+  optimize(state, qms_bench::subdivided_dragon(int(state.range(0))), (std::numeric_limits<std::size_t>::max)(),
+           unsigned(state.range(1)));
 }
-BENCHMARK(BM_Optimizer_Dragon_Full)->Arg(0)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Optimizer_Dragon_Full)->Args({0, 1})->Args({0, 2})->Iterations(1)->Unit(benchmark::kMillisecond);
 
 } // namespace
 
@@ -98,10 +105,10 @@ int main(int argc, char** argv)
   const char* huge = std::getenv("QMS_BENCH_HUGE");
   if(huge && std::string(huge) == "1") {
     benchmark::RegisterBenchmark("BM_Optimizer_Dragon_Capped/3", [](benchmark::State& st) {
-      optimize(st, qms_bench::subdivided_dragon(3), dragon_operation_cap);
+      optimize(st, qms_bench::subdivided_dragon(3), dragon_operation_cap, 2);
     })->Iterations(1)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("BM_Optimizer_Dragon_Full/3", [](benchmark::State& st) {
-      optimize(st, qms_bench::subdivided_dragon(3), (std::numeric_limits<std::size_t>::max)());
+      optimize(st, qms_bench::subdivided_dragon(3), (std::numeric_limits<std::size_t>::max)(), 2);
     })->Iterations(1)->Unit(benchmark::kMillisecond);
   }
   benchmark::Initialize(&argc, argv);

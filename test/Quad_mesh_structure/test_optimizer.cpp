@@ -448,6 +448,63 @@ TEST(OptimizerDeterminism, SameSeedSameBytes)
   }
 }
 
+// number_of_threads: the helper threads search and trial-execute on their own copies of the
+// mesh and the results are merged in the serial order, so the output must be the same bytes
+// and the report the same figures. Fertility runs fully (one operator per round, stuck
+// rounds, look-ahead); dragon (23157 quads) takes the large-mesh path (searches in batches
+// of 10 helices, several operators per round); 3 threads on 2 cores exercise more lanes
+// than cores.
+TEST(OptimizerDeterminism, ThreadsDoNotChangeTheResult)
+{
+  struct Case { std::string name; std::size_t budget; unsigned int threads; };
+  for(const Case& c : {Case{"fertility_3357q.off", (std::numeric_limits<std::size_t>::max)(), 2},
+                       Case{"dragon_qex_23157q.obj", 12, 3}}) {
+    SCOPED_TRACE(c.name);
+    Mesh a, b;
+    ASSERT_TRUE(qms_test::read_shared_mesh(c.name, a));
+    b = a;
+    const Report ra = QMS::optimize_base_complex(a, QMS::parameters::maximum_number_of_operations(c.budget,
+                                                      QMS::parameters::number_of_threads(1u)));
+    const Report rb = QMS::optimize_base_complex(b, QMS::parameters::maximum_number_of_operations(c.budget,
+                                                      QMS::parameters::number_of_threads(c.threads)));
+    EXPECT_GT(ra.operations, 0u);
+    EXPECT_EQ(ra.operations, rb.operations);
+    EXPECT_EQ(ra.rounds, rb.rounds);
+    EXPECT_EQ(ra.candidates_evaluated, rb.candidates_evaluated);
+    EXPECT_EQ(ra.helices_without_operator, rb.helices_without_operator);
+    EXPECT_EQ(ra.output.base_complex.number_of_patches, rb.output.base_complex.number_of_patches);
+    ASSERT_EQ(ra.trajectory.size(), rb.trajectory.size());
+    for(std::size_t i = 0; i < ra.trajectory.size(); ++i)
+      EXPECT_EQ(ra.trajectory[i].patches, rb.trajectory[i].patches) << "after operator " << i;
+    const std::string sa = off_string(a), sb = off_string(b);
+    EXPECT_TRUE(sa == sb) << "outputs differ (" << sa.size() << " and " << sb.size() << " bytes)";
+    std::cout << "  " << c.name << ": " << ra.operations << " operations, " << ra.candidates_evaluated
+              << " evaluations; 1 thread " << ra.seconds << " s, " << c.threads << " threads " << rb.seconds
+              << " s; identical: " << (sa == sb ? "yes" : "NO") << "\n";
+  }
+}
+
+TEST(OptimizerDeterminism, ParallelTasksRunEachTaskOnceAndRethrow)
+{
+  for(std::size_t lanes : {std::size_t(1), std::size_t(2), std::size_t(5)}) {
+    SCOPED_TRACE(lanes);
+    std::vector<int> runs(100, 0);
+    std::vector<std::size_t> lane_of(100, 99);
+    QMS::internal::run_parallel_tasks(runs.size(), lanes, [&](std::size_t i, std::size_t lane) {
+      ++runs[i];
+      lane_of[i] = lane;
+    });
+    for(std::size_t i = 0; i < runs.size(); ++i) {
+      EXPECT_EQ(runs[i], 1) << "task " << i;
+      EXPECT_LT(lane_of[i], lanes) << "task " << i;
+    }
+    EXPECT_THROW(QMS::internal::run_parallel_tasks(runs.size(), lanes, [&](std::size_t i, std::size_t) {
+                   if(i == 37) throw std::runtime_error("task 37");
+                 }),
+                 std::runtime_error);
+  }
+}
+
 // ---------------------------------------------------------------------------------------
 // Interrupted runs
 // ---------------------------------------------------------------------------------------

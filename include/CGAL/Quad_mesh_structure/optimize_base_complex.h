@@ -13,6 +13,7 @@
 #include <CGAL/Quad_mesh_structure/read_quad_mesh.h>
 #include <CGAL/Quad_mesh_structure/remove_q_helix.h>
 #include <CGAL/Quad_mesh_structure/tangential_smoothing.h>
+#include <CGAL/Quad_mesh_structure/internal/parallel_tasks.h>
 
 #include <CGAL/Real_timer.h>
 #include <CGAL/Surface_mesh.h>
@@ -283,6 +284,9 @@ public:
     // search, and got worse over seeds 0-4 at >= 2387 quads (mean 713 patches against 612).
     std::size_t goal_directed_from_faces = 10000;
     bool goal_directed = false; // set from the input's size
+    // Threads for the helix searches and the first evaluations of a round (the same result
+    // with any number).
+    std::size_t threads = 1;
   };
 
   Base_complex_optimizer(const Settings& s, Visitor& v, Base_complex_optimization_report& r)
@@ -352,10 +356,14 @@ public:
   // inside its bundle (the lines of all helices with this |pitch| and turn length), closed
   // by `finder`, with pitch-0 loops and the helices of two or more windings outside the
   // bundle protected.
-  std::vector<Helix_correction<Mesh> > corrections(GP_operator_finder<Mesh>& finder, const Mesh& m, const Lines& lines,
-                                                   const std::vector<Helix>& helices, const Helix& helix,
-                                                   const std::vector<char>& protected_loops, std::uint32_t seed,
-                                                   std::size_t columns, const std::vector<double>& costs)
+  // `without` counts the costs for which no column gave an operator. Touches nothing but
+  // `finder` (and the mesh it was built on, `m`, which it restores): the optimizer runs it
+  // on several threads, each with its own copy of the mesh.
+  static std::vector<Helix_correction<Mesh> > corrections(GP_operator_finder<Mesh>& finder, const Mesh& m, const Lines& lines,
+                                                          const std::vector<Helix>& helices, const Helix& helix,
+                                                          const std::vector<char>& protected_loops, std::uint32_t seed,
+                                                          std::size_t columns, const std::vector<double>& costs,
+                                                          std::size_t& without)
   {
     std::vector<char> region, protect;
     std::vector<std::size_t> added;
@@ -364,17 +372,13 @@ public:
     // (configure()).
     std::vector<Halfedge_index> protect_list;
     for(std::size_t i : added) protect_list.push_back(Halfedge_index(typename Mesh::size_type(i)));
-    CGAL::Real_timer timer;
-    timer.start();
     std::vector<std::vector<Helix_correction<Mesh> > > per_cost;
     internal::q_helix_corrections_for_costs(finder, m, helix, region, protect, columns, seed, costs, per_cost,
                                             &protect_list);
-    timer.stop();
-    report_.seconds_search += timer.time();
     std::vector<Helix_correction<Mesh> > out;
     for(auto& v : per_cost) {
       if(v.empty())
-        ++report_.helices_without_operator;
+        ++without;
       for(auto& c : v) out.push_back(std::move(c));
     }
     return out;
@@ -395,6 +399,16 @@ public:
   {
     CGAL::Real_timer timer;
     timer.start();
+    const bool ok = evaluate_on(m, patches, e, keep_child, finder, patch_counter_);
+    ++report_.candidates_evaluated;
+    timer.stop();
+    report_.seconds_evaluation += timer.time();
+    return ok;
+  }
+  // evaluate() with `counter`, touching nothing else (see corrections()).
+  bool evaluate_on(Mesh& m, std::size_t patches, Evaluated& e, bool keep_child, GP_operator_finder<Mesh>& finder,
+                   Patch_counter<Point>& counter) const
+  {
     GP_execution_result r;
     std::size_t patches_after = 0;
     std::shared_ptr<Mesh> trial;
@@ -402,15 +416,14 @@ public:
       trial = std::make_shared<Mesh>(m);
       r = execute_gp_operator(*trial, e.op, gp_parameters(*trial));
       if(r)
-        patches_after = patch_counter_(*trial);
+        patches_after = counter(*trial);
     } else {
       r = finder.trial(e.op.steps, long(e.op.predicted_removed_faces), true);
       if(r) {
         Rollback_guard guard{finder};
-        patches_after = patch_counter_(m, [&](auto x) { return finder.removed_by_trial(x); });
+        patches_after = counter(m, [&](auto x) { return finder.removed_by_trial(x); });
       }
     }
-    ++report_.candidates_evaluated;
     if(r) {
       e.info.patches_before = patches;
       e.info.faces_before = m.number_of_faces();
@@ -424,8 +437,6 @@ public:
         e.child = trial;
       }
     }
-    timer.stop();
-    report_.seconds_evaluation += timer.time();
     return bool(r);
   }
 
@@ -459,8 +470,12 @@ public:
         break;
       if(!lossless)
         visitor_.on_helix_selected(helix);
+      CGAL::Real_timer timer;
+      timer.start();
       auto found = corrections(finder, m, lines, helices, helix, protected_loops, round_seed, settings_.columns_per_helix,
-                               std::vector<double>(1, settings_.collapse_cost));
+                               std::vector<double>(1, settings_.collapse_cost), report_.helices_without_operator);
+      timer.stop();
+      report_.seconds_search += timer.time();
       bool improving = false;
       for(auto& c : found) {
         if(lossless && c.gp_operator.predicted_removed_faces != 0)
@@ -644,24 +659,72 @@ public:
       }
       return *finder;
     };
-    // Searches record r's helix with `columns` columns chosen by `column_seed`, closed with `costs`.
-    auto search_columns = [&](std::size_t r, std::size_t columns, std::uint32_t column_seed,
-                              const std::vector<double>& costs) {
-      const Helix& helix = helices[records_[r].current];
-      visitor_.on_helix_selected(helix);
-      auto found = corrections(the_finder(), m, lines, helices, helix, protected_loops, column_seed,
-                               columns, costs);
-      for(auto& c : found) {
-        Pooled p;
-        p.e.op = std::move(c.gp_operator);
-        p.e.info.helix_pitch = helix.pitch;
-        p.e.info.helix_winding_number = helix.winding_number;
-        p.e.info.closed_column = c.closed_column;
-        p.helix = r;
-        pool_.push_back(std::move(p));
+    // Lane 0 is this thread, on `m`; the others work on copies of `m` (see Lane).
+    auto lane_mesh = [&](std::size_t lane) -> Mesh& { return lane == 0 ? m : *lanes_[lane - 1].mesh; };
+    auto lane_finder = [&](std::size_t lane) -> GP_operator_finder<Mesh>& {
+      return lane == 0 ? the_finder() : *lanes_[lane - 1].finder;
+    };
+    auto lane_counter = [&](std::size_t lane) -> Patch_counter<Point>& {
+      return lane == 0 ? patch_counter_ : lanes_[lane - 1].counter;
+    };
+    // The lanes for `tasks` tasks: the helper lanes get their copies once per round (no
+    // operator changes `m` within a round, and every trial on it is rolled back).
+    lanes_.clear();
+    auto prepare_lanes = [&](std::size_t tasks) -> std::size_t {
+      const std::size_t wanted = (std::min)(settings_.threads, tasks);
+      the_finder();
+      while(lanes_.size() + 1 < wanted) {
+        Lane lane;
+        lane.mesh.reset(new Mesh(m));
+        lane.finder.reset(new GP_operator_finder<Mesh>(*lane.mesh, gp_parameters(*lane.mesh)));
+        configure(*lane.finder);
+        lanes_.push_back(std::move(lane));
       }
+      return (std::max)(std::size_t(1), (std::min)(wanted, lanes_.size() + 1));
+    };
+
+    // Helix searches are queued, then run as one batch on the lanes; their corrections
+    // enter the pool in queue order, so the pool is the same whatever the number of threads.
+    struct Search_task
+    {
+      std::size_t record, columns;
+      std::uint32_t seed;
+      std::vector<double> costs;
+    };
+    std::vector<Search_task> queued;
+    auto run_searches = [&]() {
+      if(queued.empty()) return;
+      CGAL::Real_timer search_timer;
+      search_timer.start();
+      std::vector<std::vector<Helix_correction<Mesh> > > found(queued.size());
+      std::vector<std::size_t> without(queued.size(), 0);
+      const std::size_t n_lanes = prepare_lanes(queued.size());
+      internal::run_parallel_tasks(queued.size(), n_lanes, [&](std::size_t i, std::size_t lane) {
+        const Search_task& t = queued[i];
+        found[i] = corrections(lane_finder(lane), lane_mesh(lane), lines, helices, helices[records_[t.record].current],
+                               protected_loops, t.seed, t.columns, t.costs, without[i]);
+      });
+      search_timer.stop();
+      report_.seconds_search += search_timer.time();
+      for(std::size_t i = 0; i < queued.size(); ++i) {
+        const std::size_t r = queued[i].record;
+        const Helix& helix = helices[records_[r].current];
+        visitor_.on_helix_selected(helix);
+        report_.helices_without_operator += without[i];
+        for(auto& c : found[i]) {
+          Pooled p;
+          p.e.op = std::move(c.gp_operator);
+          p.e.info.helix_pitch = helix.pitch;
+          p.e.info.helix_winding_number = helix.winding_number;
+          p.e.info.closed_column = c.closed_column;
+          p.helix = r;
+          pool_.push_back(std::move(p));
+        }
+      }
+      queued.clear();
     };
     const std::vector<double> all_costs = closing_costs();
+    // Queues record r's helix with its columns (fewer for a changed helix, all when searched again).
     auto search = [&](std::size_t r, bool stuck) {
       Helix_record& rec = records_[r];
       const bool deepen = rec.searched; // a changed helix, searched again with all columns
@@ -670,14 +733,14 @@ public:
       rec.column_seed = seed + std::uint32_t(r) + (deepen ? 0x9e3779b9u : 0u);
       const bool both = stuck || !settings_.second_closing_when_stuck;
       rec.second_closed = both;
-      search_columns(r, rec.columns, rec.column_seed, both ? all_costs : std::vector<double>(1, all_costs.front()));
+      queued.push_back({r, rec.columns, rec.column_seed, both ? all_costs : std::vector<double>(1, all_costs.front())});
     };
-    // The closings with the second cost of the columns search() closed with the first only.
+    // Queues the closings with the second cost of the columns search() closed with the first only.
     auto close_second = [&](std::size_t r) {
       Helix_record& rec = records_[r];
       rec.second_closed = true;
       if(all_costs.size() > 1)
-        search_columns(r, rec.columns, rec.column_seed, std::vector<double>(1, all_costs[1]));
+        queued.push_back({r, rec.columns, rec.column_seed, std::vector<double>(1, all_costs[1])});
     };
     // The helices not searched yet, most wound first. Bounded work per round on large
     // meshes: the helices beyond the bound (the least wound) wait for a later round.
@@ -690,43 +753,78 @@ public:
                                 ? settings_.large_mesh_helices_per_round : settings_.helices_per_round;
     for(std::size_t k = 0; k < pending.size() && k < bound; ++k)
       search(pending[k], false);
+    run_searches();
 
     // Lazy selection. Protections are those of the current helices: the loops' (one mask)
     // and, per helix, a list of the sides of the wound helices outside its bundle. (A mask
     // per helix is 2652 x 370 KB, about 1 GB, on the 92,628-quad dragon.)
     std::vector<std::vector<std::size_t> > protection(helices.size());
     std::vector<char> has_protection(helices.size(), 0);
-    auto refresh = [&](Pooled& p) {
+    auto protect = [&](std::size_t hi) {
+      if(has_protection[hi]) return;
+      has_protection[hi] = 1;
+      std::vector<char> region, protect_flags;
+      bundle_and_protection(m, lines, helices, helices[hi], protected_loops, region, protect_flags, &protection[hi]);
+      std::sort(protection[hi].begin(), protection[hi].end());
+      protection[hi].erase(std::unique(protection[hi].begin(), protection[hi].end()), protection[hi].end());
+    };
+    // Re-evaluates `p` on the current mesh (in `lane`; its protection computed already).
+    auto refresh_on = [&](Pooled& p, std::size_t lane, std::size_t& evaluations) {
       const std::size_t hi = records_[p.helix].current;
-      if(!has_protection[hi]) {
-        has_protection[hi] = 1;
-        std::vector<char> region, protect;
-        bundle_and_protection(m, lines, helices, helices[hi], protected_loops, region, protect, &protection[hi]);
-        std::sort(protection[hi].begin(), protection[hi].end());
-        protection[hi].erase(std::unique(protection[hi].begin(), protection[hi].end()), protection[hi].end());
-      }
       p.evaluated_at = operations;
       p.alive = !shifts_protected(p.e.op, protected_loops, protection[hi]) &&
-                m.number_of_faces() >= settings_.minimum_faces + p.e.op.predicted_removed_faces &&
-                evaluate(m, patches, p.e, false, the_finder());
+                lane_mesh(lane).number_of_faces() >= settings_.minimum_faces + p.e.op.predicted_removed_faces;
+      if(p.alive) {
+        ++evaluations;
+        p.alive = evaluate_on(lane_mesh(lane), patches, p.e, false, lane_finder(lane), lane_counter(lane));
+      }
+    };
+    // Refreshes the entries `todo` (ascending) in parallel; lists those still alive in `evaluated`.
+    std::vector<std::size_t> evaluated;
+    auto refresh_all = [&](const std::vector<std::size_t>& todo) {
+      if(todo.empty()) return;
+      CGAL::Real_timer evaluation_timer;
+      evaluation_timer.start();
+      for(std::size_t i : todo) protect(records_[pool_[i].helix].current);
+      const std::size_t n_lanes = prepare_lanes(todo.size());
+      std::vector<std::size_t> evaluations(n_lanes, 0);
+      internal::run_parallel_tasks(todo.size(), n_lanes, [&](std::size_t k, std::size_t lane) {
+        refresh_on(pool_[todo[k]], lane, evaluations[lane]);
+      });
+      for(std::size_t e : evaluations) report_.candidates_evaluated += e;
+      for(std::size_t i : todo)
+        if(pool_[i].alive) evaluated.push_back(i);
+      evaluation_timer.stop();
+      report_.seconds_evaluation += evaluation_timer.time();
     };
     typedef std::pair<double, std::size_t> Key; // (score, npos - index: lower index first)
-    auto key = [&](std::size_t i) {
-      const Pooled& p = pool_[i];
-      return Key(p.evaluated_at == npos ? std::numeric_limits<double>::infinity() : p.e.score, npos - i);
-    };
+    auto key = [&](std::size_t i) { return Key(pool_[i].e.score, npos - i); };
     std::size_t chosen = npos;
-    std::vector<std::size_t> evaluated;
     auto select = [&]() {
+      // The entries never evaluated first, all at once (the heap would take them first, in
+      // index order: they are unknown, their key infinite), then the best cached score is
+      // re-evaluated until the best one is current.
+      std::vector<std::size_t> fresh;
+      for(std::size_t i = 0; i < pool_.size(); ++i)
+        if(pool_[i].alive && pool_[i].evaluated_at == npos) fresh.push_back(i);
+      refresh_all(fresh);
       std::priority_queue<Key> heap;
-      for(std::size_t i = 0; i < pool_.size(); ++i) heap.push(key(i));
+      for(std::size_t i = 0; i < pool_.size(); ++i)
+        if(pool_[i].alive) heap.push(key(i));
       while(!heap.empty()) {
         const std::size_t i = npos - heap.top().second;
         heap.pop();
         Pooled& p = pool_[i];
         if(!p.alive) continue;
         if(p.evaluated_at != operations) {
-          refresh(p);
+          protect(records_[p.helix].current);
+          CGAL::Real_timer evaluation_timer;
+          evaluation_timer.start();
+          std::size_t evaluations = 0;
+          refresh_on(p, 0, evaluations);
+          report_.candidates_evaluated += evaluations;
+          evaluation_timer.stop();
+          report_.seconds_evaluation += evaluation_timer.time();
           if(p.alive) { evaluated.push_back(i); heap.push(key(i)); }
           continue;
         }
@@ -742,6 +840,7 @@ public:
       for(std::size_t k = bound; chosen == npos && k < pending.size(); ) {
         for(const std::size_t end = (std::min)(pending.size(), k + bound); k < end; ++k)
           search(pending[k], false);
+        run_searches();
         select();
       }
     if(chosen == npos) {
@@ -758,12 +857,16 @@ public:
           search(r, true);
         }
       }
+      run_searches();
+      std::vector<std::size_t> stale;
       for(std::size_t i = 0; i < pool_.size(); ++i)
-        if(pool_[i].alive && pool_[i].evaluated_at != operations) { refresh(pool_[i]); if(pool_[i].alive) evaluated.push_back(i); }
+        if(pool_[i].alive && pool_[i].evaluated_at != operations) stale.push_back(i);
+      refresh_all(stale);
       for(std::size_t i = 0; i < pool_.size(); ++i)
         if(pool_[i].alive && is_improving(pool_[i].e) && (chosen == npos || pool_[i].e.score > pool_[chosen].e.score))
           chosen = i;
     }
+    lanes_.clear(); // the copies describe this round's mesh only
     for(std::size_t i : evaluated)
       if(i != chosen && pool_[i].alive)
         visitor_.on_operator_rejected(pool_[i].e.op, pool_[i].e.info);
@@ -1009,6 +1112,17 @@ private:
   Settings settings_;
   Visitor& visitor_;
   Base_complex_optimization_report& report_;
+  // A helper thread's workspace for one round: GP-operator searches and trial executions
+  // modify the mesh they run on (and roll back), so each helper has a copy of the round's
+  // mesh (same indices, so what it finds applies to the original) with its own finder and
+  // patch counter.
+  struct Lane
+  {
+    std::unique_ptr<Mesh> mesh;
+    std::unique_ptr<GP_operator_finder<Mesh> > finder;
+    Patch_counter<Point> counter;
+  };
+  std::vector<Lane> lanes_;
   std::vector<Pooled> pool_;
   std::vector<Helix_record> records_;
   std::vector<char> blocked_; // vertices near this round's applied operators
@@ -1103,6 +1217,13 @@ private:
 ///     \cgalParamDescription{upper bound on applied GP-operators}
 ///     \cgalParamType{std::size_t}
 ///     \cgalParamDefault{unlimited}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_threads}
+///     \cgalParamDescription{threads for the GP-operator searches and the first trial
+///       executions of each round (`std::thread`; each helper thread works on its own copy of
+///       the mesh); the result is the same with any number}
+///     \cgalParamType{unsigned int}
+///     \cgalParamDefault{`1`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{visitor}
 ///     \cgalParamDescription{told of every detection, candidate and applied operator, and progress}
@@ -1199,6 +1320,7 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
     settings.seed = seed;
     settings.minimum_faces = choose_parameter(get_parameter(np, internal_np::minimum_number_of_faces), std::size_t(0));
     settings.goal_directed = input_faces >= settings.goal_directed_from_faces;
+    settings.threads = (std::max)(std::size_t(1), std::size_t(choose_parameter(get_parameter(np, internal_np::number_of_threads), 1u)));
     Optimizer optimizer(settings, visitor, report);
     std::set<std::vector<long> > visited; // states the look-ahead went through
 

@@ -23,6 +23,7 @@ enum repair_polygon_soup_t { repair_polygon_soup };
 enum edge_is_frozen_t { edge_is_frozen };
 enum face_loss_weight_t { face_loss_weight };
 enum minimum_number_of_faces_t { minimum_number_of_faces };
+enum number_of_threads_t { number_of_threads };
 } // namespace internal_np
 
 /// \ingroup PkgQuadMeshStructureNamedParameters
@@ -88,6 +89,11 @@ CGAL_QMS_NAMED_PARAMETER(face_loss_weight_t, face_loss_weight)
 /// `std::size_t`: the optimizer never applies a GP-operator that would leave fewer faces.
 /// Default: `0`.
 CGAL_QMS_NAMED_PARAMETER(minimum_number_of_faces_t, minimum_number_of_faces)
+
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// `unsigned int`: threads the optimizer uses for its GP-operator searches and trial
+/// executions; the result does not depend on it. Default: `1`.
+CGAL_QMS_NAMED_PARAMETER(number_of_threads_t, number_of_threads)
 
 #undef CGAL_QMS_NAMED_PARAMETER
 

@@ -487,7 +487,10 @@ public:
     const bool* done = nullptr;
     mutable unsigned current = 0;  // the distance being settled
     mutable std::size_t count = 0; // entries, stale ones included
-    std::vector<std::pair<std::size_t, unsigned> >& bucket(unsigned d) const { return s->m_buckets[d % s->m_buckets.size()]; }
+    mutable bool settled = false;  // the back of bucket(current) is live (no push since)
+    // A ring of a power of two buckets: a mask instead of a division per access (the
+    // division was the hottest instruction of the search).
+    std::vector<std::pair<std::size_t, unsigned> >& bucket(unsigned d) const { return s->m_buckets[d & s->m_bucket_mask]; }
     void push(std::size_t v)
     {
       const unsigned d = s->idistance(v);
@@ -495,21 +498,23 @@ public:
       if(lb == no_distance) return; // the goal's face is out of reach
       bucket(d + lb).emplace_back(v, d);
       ++count;
+      settled = false;
     }
     // Moves to the closest live entry (weights are below the number of buckets, so the
     // bucket of `current` holds distance `current` only).
     void settle() const
     {
+      if(settled) return;
       while(count > 0) {
         auto& b = bucket(current);
         if(b.empty()) { ++current; continue; }
-        if(s->idistance(b.back().first) == b.back().second) return;
+        if(s->idistance(b.back().first) == b.back().second) { settled = true; return; }
         b.pop_back();
         --count;
       }
     }
     std::size_t top() const { settle(); return bucket(current).back().first; }
-    void pop() { settle(); bucket(current).pop_back(); --count; }
+    void pop() { settle(); bucket(current).pop_back(); --count; settled = false; }
     bool empty() const { if(*done) return true; settle(); return count == 0; }
     std::size_t size() const { return count; }
   };
@@ -556,7 +561,10 @@ public:
   {
     new_search_epoch();
     if(m_astar) aim_at(m_start_face);
-    m_buckets.resize(m_icost + 3);
+    std::size_t ring = 1;
+    while(ring < m_icost + 3) ring *= 2;
+    m_buckets.resize(ring);
+    m_bucket_mask = unsigned(ring - 1);
     for(auto& b : m_buckets) b.clear();
     unsigned best = (std::numeric_limits<unsigned>::max)();
     std::size_t last = gp_npos;
@@ -762,6 +770,7 @@ private:
   std::vector<std::size_t> m_reached;
   unsigned m_icost = 0;
   std::vector<std::vector<std::pair<std::size_t, unsigned> > > m_buckets;
+  unsigned m_bucket_mask = 0;
   std::vector<std::uint8_t> m_static_ok;
   std::vector<unsigned> m_fv_stamp, m_pe_stamp;
   std::vector<std::uint8_t> m_fv_count, m_pe_count;
