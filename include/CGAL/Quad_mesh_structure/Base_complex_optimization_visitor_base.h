@@ -49,7 +49,9 @@ struct Base_complex_optimization_visitor_base
   /// Called once per round with the detection result (`Q_helix_detection_result`).
   template <class Detection>
   void on_helices_detected(const Detection&) {}
-  /// Called for every minimal helix the optimizer tries to remove in a round.
+  /// Called for every minimal helix the optimizer tries to remove in a round, once its
+  /// GP-operators are searched (a round's searches run as one batch, see
+  /// `parameters::number_of_threads()`; every callback runs on the calling thread).
   template <class Helix>
   void on_helix_selected(const Helix&) {}
   /// Called for every GP-operator that was found but not applied (worse than another
