@@ -692,26 +692,25 @@ public:
       std::vector<double> costs;
     };
     std::vector<Search_task> queued;
-    auto run_searches = [&]() {
-      if(queued.empty()) return;
+    auto run_search_chunk = [&](std::size_t begin, std::size_t end, std::size_t n_lanes) {
       CGAL::Real_timer search_timer;
       search_timer.start();
-      std::vector<std::vector<Helix_correction<Mesh> > > found(queued.size());
-      std::vector<std::size_t> without(queued.size(), 0);
-      const std::size_t n_lanes = prepare_lanes(queued.size());
-      internal::run_parallel_tasks(queued.size(), n_lanes, [&](std::size_t i, std::size_t lane) {
-        const Search_task& t = queued[i];
-        found[i] = corrections(lane_finder(lane), lane_mesh(lane), lines, helices, helices[records_[t.record].current],
-                               protected_loops, t.seed, t.columns, t.costs, without[i]);
+      std::vector<std::vector<Helix_correction<Mesh> > > found(end - begin);
+      std::vector<std::size_t> without(end - begin, 0);
+      internal::run_parallel_tasks(end - begin, n_lanes, [&](std::size_t k, std::size_t lane) {
+        const Search_task& t = queued[begin + k];
+        found[k] = corrections(lane_finder(lane), lane_mesh(lane), lines, helices, helices[records_[t.record].current],
+                               protected_loops, t.seed, t.columns, t.costs, without[k]);
       });
       search_timer.stop();
       report_.seconds_search += search_timer.time();
-      for(std::size_t i = 0; i < queued.size(); ++i) {
+      for(std::size_t k = 0; k < end - begin; ++k) {
+        const std::size_t i = begin + k;
         const std::size_t r = queued[i].record;
         const Helix& helix = helices[records_[r].current];
         visitor_.on_helix_selected(helix);
-        report_.helices_without_operator += without[i];
-        for(auto& c : found[i]) {
+        report_.helices_without_operator += without[k];
+        for(auto& c : found[k]) {
           Pooled p;
           p.e.op = std::move(c.gp_operator);
           p.e.info.helix_pitch = helix.pitch;
@@ -720,6 +719,16 @@ public:
           p.helix = r;
           pool_.push_back(std::move(p));
         }
+      }
+    };
+    // In chunks of 16 tasks per lane, so that the visitor hears of the helices searched while
+    // a long batch runs (a stuck round on the 92,628-quad dragon queues all 2652 helices).
+    auto run_searches = [&]() {
+      for(std::size_t begin = 0; begin < queued.size(); ) {
+        const std::size_t n_lanes = prepare_lanes(queued.size() - begin);
+        const std::size_t end = (std::min)(queued.size(), begin + 16 * n_lanes);
+        run_search_chunk(begin, end, n_lanes);
+        begin = end;
       }
       queued.clear();
     };
