@@ -450,38 +450,47 @@ TEST(OptimizerDeterminism, SameSeedSameBytes)
 
 // number_of_threads: the helper threads search and trial-execute on their own copies of the
 // mesh and the results are merged in the serial order, so the output must be the same bytes
-// and the report the same figures. Fertility runs fully (one operator per round, stuck
-// rounds, look-ahead); dragon (23157 quads) takes the large-mesh path (searches in batches
-// of 10 helices, several operators per round); 3 threads on 2 cores exercise more lanes
-// than cores.
+// and the report the same figures.
+static void expect_same_result_with_threads(const std::string& name, std::size_t budget, unsigned int threads)
+{
+  SCOPED_TRACE(name + " with " + std::to_string(threads) + " threads");
+  Mesh a, b;
+  ASSERT_TRUE(qms_test::read_shared_mesh(name, a));
+  b = a;
+  const Report ra = QMS::optimize_base_complex(a, QMS::parameters::maximum_number_of_operations(budget,
+                                                    QMS::parameters::number_of_threads(1u)));
+  const Report rb = QMS::optimize_base_complex(b, QMS::parameters::maximum_number_of_operations(budget,
+                                                    QMS::parameters::number_of_threads(threads)));
+  EXPECT_GT(ra.operations, 0u);
+  EXPECT_EQ(ra.operations, rb.operations);
+  EXPECT_EQ(ra.rounds, rb.rounds);
+  EXPECT_EQ(ra.candidates_evaluated, rb.candidates_evaluated);
+  EXPECT_EQ(ra.helices_without_operator, rb.helices_without_operator);
+  EXPECT_EQ(ra.output.base_complex.number_of_patches, rb.output.base_complex.number_of_patches);
+  ASSERT_EQ(ra.trajectory.size(), rb.trajectory.size());
+  for(std::size_t i = 0; i < ra.trajectory.size(); ++i)
+    EXPECT_EQ(ra.trajectory[i].patches, rb.trajectory[i].patches) << "after operator " << i;
+  const std::string sa = off_string(a), sb = off_string(b);
+  EXPECT_TRUE(sa == sb) << "outputs differ (" << sa.size() << " and " << sb.size() << " bytes)";
+  std::cout << "  " << name << ": " << ra.operations << " operations, " << ra.rounds << " rounds, "
+            << ra.candidates_evaluated << " evaluations; 1 thread " << ra.seconds << " s, " << threads
+            << " threads " << rb.seconds << " s; identical: " << (sa == sb ? "yes" : "NO") << "\n";
+}
+
+// Botijo runs to the end (rounds where nothing improves, the look-ahead) in a fraction of a
+// second, also under the sanitizers; 3 threads on 2 cores exercise more lanes than cores.
 TEST(OptimizerDeterminism, ThreadsDoNotChangeTheResult)
 {
-  struct Case { std::string name; std::size_t budget; unsigned int threads; };
-  for(const Case& c : {Case{"fertility_3357q.off", (std::numeric_limits<std::size_t>::max)(), 2},
-                       Case{"dragon_qex_23157q.obj", 12, 3}}) {
-    SCOPED_TRACE(c.name);
-    Mesh a, b;
-    ASSERT_TRUE(qms_test::read_shared_mesh(c.name, a));
-    b = a;
-    const Report ra = QMS::optimize_base_complex(a, QMS::parameters::maximum_number_of_operations(c.budget,
-                                                      QMS::parameters::number_of_threads(1u)));
-    const Report rb = QMS::optimize_base_complex(b, QMS::parameters::maximum_number_of_operations(c.budget,
-                                                      QMS::parameters::number_of_threads(c.threads)));
-    EXPECT_GT(ra.operations, 0u);
-    EXPECT_EQ(ra.operations, rb.operations);
-    EXPECT_EQ(ra.rounds, rb.rounds);
-    EXPECT_EQ(ra.candidates_evaluated, rb.candidates_evaluated);
-    EXPECT_EQ(ra.helices_without_operator, rb.helices_without_operator);
-    EXPECT_EQ(ra.output.base_complex.number_of_patches, rb.output.base_complex.number_of_patches);
-    ASSERT_EQ(ra.trajectory.size(), rb.trajectory.size());
-    for(std::size_t i = 0; i < ra.trajectory.size(); ++i)
-      EXPECT_EQ(ra.trajectory[i].patches, rb.trajectory[i].patches) << "after operator " << i;
-    const std::string sa = off_string(a), sb = off_string(b);
-    EXPECT_TRUE(sa == sb) << "outputs differ (" << sa.size() << " and " << sb.size() << " bytes)";
-    std::cout << "  " << c.name << ": " << ra.operations << " operations, " << ra.candidates_evaluated
-              << " evaluations; 1 thread " << ra.seconds << " s, " << c.threads << " threads " << rb.seconds
-              << " s; identical: " << (sa == sb ? "yes" : "NO") << "\n";
-  }
+  expect_same_result_with_threads("botijo_miq_qex_1056q.obj", (std::numeric_limits<std::size_t>::max)(), 2);
+  expect_same_result_with_threads("fertility_3357q.off", 4, 3);
+}
+
+// The same on whole runs: fertility to the end, and dragon (23157 quads) on the large-mesh
+// path (searches in batches of 10 helices, several operators per round).
+TEST(OptimizerDeterminism, ThreadsDoNotChangeLongRuns)
+{
+  expect_same_result_with_threads("fertility_3357q.off", (std::numeric_limits<std::size_t>::max)(), 2);
+  expect_same_result_with_threads("dragon_qex_23157q.obj", 12, 3);
 }
 
 TEST(OptimizerDeterminism, ParallelTasksRunEachTaskOnceAndRethrow)
