@@ -683,8 +683,8 @@ public:
       return (std::max)(std::size_t(1), (std::min)(wanted, lanes_.size() + 1));
     };
 
-    // Helix searches are queued, then run as one batch on the lanes; their corrections
-    // enter the pool in queue order, so the pool is the same whatever the number of threads.
+    // Helix searches are queued, then run in chunks on the lanes; their corrections enter
+    // the pool in queue order, so the pool is the same whatever the number of threads.
     struct Search_task
     {
       std::size_t record, columns;
