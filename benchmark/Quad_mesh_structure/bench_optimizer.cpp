@@ -85,8 +85,10 @@ void BM_Optimizer_Dragon_Capped(benchmark::State& state)
 {
   optimize(state, qms_bench::subdivided_dragon(int(state.range(0))), dragon_operation_cap, unsigned(state.range(1)));
 }
-BENCHMARK(BM_Optimizer_Dragon_Capped)->Args({0, 1})->Args({0, 2})->Args({1, 2})->Args({2, 2})
-  ->Iterations(1)->Unit(benchmark::kMillisecond);
+// Levels 1 and 2 only with QMS_BENCH_HUGE=1 (see main()): on them no single GP-operator
+// improves, so the 20 operators never come and the run lasts until the optimizer gives up
+// (the 92,628-quad level had not after 15 minutes).
+BENCHMARK(BM_Optimizer_Dragon_Capped)->Args({0, 1})->Args({0, 2})->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // Uncapped: the "dragon_qex_23157q in <= 10 s" target. range(0) = levels, range(1) = threads
 void BM_Optimizer_Dragon_Full(benchmark::State& state)
@@ -98,12 +100,18 @@ BENCHMARK(BM_Optimizer_Dragon_Full)->Args({0, 1})->Args({0, 2})->Iterations(1)->
 
 } // namespace
 
-// QMS_BENCH_HUGE=1 also registers the 1.48M-quad dragon (3 Catmull-Clark levels): capped and
-// full runs, for the "<= 5 min and <= 4 GB" target. Off by default (minutes, GBs).
+// QMS_BENCH_HUGE=1 also registers the subdivided dragons: capped runs of 1 and 2 Catmull-Clark
+// levels, and capped and full runs of the 1.48M-quad dragon (3 levels), for the issue's
+// "<= 5 min and <= 4 GB" target. Off by default (tens of minutes, GBs).
 int main(int argc, char** argv)
 {
   const char* huge = std::getenv("QMS_BENCH_HUGE");
   if(huge && std::string(huge) == "1") {
+    for(int level : {1, 2})
+      benchmark::RegisterBenchmark(("BM_Optimizer_Dragon_Capped/" + std::to_string(level) + "/2").c_str(),
+                                   [level](benchmark::State& st) {
+                                     optimize(st, qms_bench::subdivided_dragon(level), dragon_operation_cap, 2);
+                                   })->Iterations(1)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark("BM_Optimizer_Dragon_Capped/3", [](benchmark::State& st) {
       optimize(st, qms_bench::subdivided_dragon(3), dragon_operation_cap, 2);
     })->Iterations(1)->Unit(benchmark::kMillisecond);
