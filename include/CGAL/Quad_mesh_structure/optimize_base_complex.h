@@ -661,8 +661,16 @@ public:
     };
     // Lane 0 is this thread, on `m`; the others work on copies of `m` (see Lane).
     auto lane_mesh = [&](std::size_t lane) -> Mesh& { return lane == 0 ? m : *lanes_[lane - 1].mesh; };
+    // A helper lane builds its finder on its first task, in its own thread (only the copy of
+    // the mesh must be made before the lanes start: lane 0's trials modify `m`).
     auto lane_finder = [&](std::size_t lane) -> GP_operator_finder<Mesh>& {
-      return lane == 0 ? the_finder() : *lanes_[lane - 1].finder;
+      if(lane == 0) return the_finder();
+      Lane& l = lanes_[lane - 1];
+      if(!l.finder) {
+        l.finder.reset(new GP_operator_finder<Mesh>(*l.mesh, gp_parameters(*l.mesh)));
+        configure(*l.finder);
+      }
+      return *l.finder;
     };
     auto lane_counter = [&](std::size_t lane) -> Patch_counter<Point>& {
       return lane == 0 ? patch_counter_ : lanes_[lane - 1].counter;
@@ -676,8 +684,6 @@ public:
       while(lanes_.size() + 1 < wanted) {
         Lane lane;
         lane.mesh.reset(new Mesh(m));
-        lane.finder.reset(new GP_operator_finder<Mesh>(*lane.mesh, gp_parameters(*lane.mesh)));
-        configure(*lane.finder);
         lanes_.push_back(std::move(lane));
       }
       return (std::max)(std::size_t(1), (std::min)(wanted, lanes_.size() + 1));
