@@ -50,7 +50,7 @@ struct Base_complex_optimization_visitor_base
   template <class Detection>
   void on_helices_detected(const Detection&) {}
   /// Called for every minimal helix the optimizer tries to remove in a round, once its
-  /// GP-operators are searched (a round's searches run as one batch, see
+  /// GP-operators are searched (a round's searches run in chunks, see
   /// `parameters::number_of_threads()`; every callback runs on the calling thread).
   template <class Helix>
   void on_helix_selected(const Helix&) {}

@@ -686,7 +686,7 @@ public:
         lane.mesh.reset(new Mesh(m));
         lanes_.push_back(std::move(lane));
       }
-      return (std::max)(std::size_t(1), (std::min)(wanted, lanes_.size() + 1));
+      return (std::max)(std::size_t(1), wanted);
     };
 
     // Helix searches are queued, then run in chunks on the lanes; their corrections enter
@@ -832,15 +832,8 @@ public:
         Pooled& p = pool_[i];
         if(!p.alive) continue;
         if(p.evaluated_at != operations) {
-          protect(records_[p.helix].current);
-          CGAL::Real_timer evaluation_timer;
-          evaluation_timer.start();
-          std::size_t evaluations = 0;
-          refresh_on(p, 0, evaluations);
-          report_.candidates_evaluated += evaluations;
-          evaluation_timer.stop();
-          report_.seconds_evaluation += evaluation_timer.time();
-          if(p.alive) { evaluated.push_back(i); heap.push(key(i)); }
+          refresh_all(std::vector<std::size_t>(1, i));
+          if(p.alive) heap.push(key(i));
           continue;
         }
         if(is_improving(p.e)) chosen = i;
