@@ -31,6 +31,7 @@
 #include <iostream>
 #include <limits>
 #include <map>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -491,6 +492,52 @@ TEST(OptimizerDeterminism, ThreadsDoNotChangeLongRuns)
 {
   expect_same_result_with_threads("fertility_3357q.off", (std::numeric_limits<std::size_t>::max)(), 2);
   expect_same_result_with_threads("dragon_qex_23157q.obj", 12, 3);
+}
+
+// The optimizer's patch counter (a lean copy of compute_base_complex() that also counts a
+// pending trial execution, skipping what the trial disconnected) agrees with
+// compute_base_complex() on the input and after random GP-operators: counted during the
+// trial, and on a copy where the operator was executed and the garbage collected.
+TEST(OptimizerPatchCounter, AgreesWithComputeBaseComplexDuringTrials)
+{
+  auto patches = [](Mesh& m) {
+    auto sep = m.add_property_map<Edge_index, bool>("e:t_pc_sep", false).first;
+    auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:t_pc_pid", 0).first;
+    const std::size_t n = QMS::compute_base_complex(m, sep, pid).number_of_patches;
+    m.remove_property_map(sep);
+    m.remove_property_map(pid);
+    return n;
+  };
+  std::size_t compared = 0;
+  for(const char* name : {"fertility_3357q.off", "botijo_miq_qex_1056q.obj", "aquadom_827q_bnd.obj",
+                          "halftunnel_784q_bnd.off", "torus_regular_288q.off"}) {
+    Mesh m;
+    ASSERT_TRUE(qms_test::read_shared_mesh(name, m)) << name;
+    QMS::internal::Patch_counter<K::Point_3> counter;
+    ASSERT_EQ(counter(m), patches(m)) << name;
+    QMS::GP_operator_finder<Mesh> finder(m);
+    std::vector<Mesh::Halfedge_index> hs(halfedges(m).begin(), halfedges(m).end());
+    std::mt19937 rng(11);
+    std::size_t trials = 0;
+    for(int attempt = 0; attempt < 400 && trials < 12; ++attempt) {
+      const auto h = hs[std::uniform_int_distribution<std::size_t>(0, hs.size() - 1)(rng)];
+      const auto op = finder.find(h, QMS::Atomic_operation(std::uniform_int_distribution<int>(0, 2)(rng)));
+      if(!op) continue;
+      const auto r = finder.trial(op->steps, long(op->predicted_removed_faces), true);
+      ASSERT_TRUE(bool(r)) << name; // find() trial-executed it already
+      const std::size_t during = counter(m, [&](auto x) { return finder.removed_by_trial(x); });
+      finder.rollback();
+      Mesh copy = m;
+      ASSERT_TRUE(bool(QMS::execute_gp_operator(copy, *op)));
+      copy.collect_garbage();
+      EXPECT_EQ(during, patches(copy)) << name << ", operator " << trials;
+      EXPECT_EQ(counter(copy), during) << name << ", operator " << trials;
+      ++trials;
+    }
+    EXPECT_GE(trials, 5u) << name << ": too few operators found to compare";
+    compared += trials;
+  }
+  EXPECT_GE(compared, 40u);
 }
 
 TEST(OptimizerDeterminism, ParallelTasksRunEachTaskOnceAndRethrow)

@@ -111,21 +111,23 @@ public:
     const bool garbage = m.has_garbage();
     const std::size_t nv = m.num_vertices(), ne = m.num_edges(), nf = m.num_faces();
     enum : char { singular = 1, border = 2 };
+    // Valences by counting the live halfedges into each vertex, in one pass over the
+    // halfedge array instead of a walk around every vertex (the mesh is manifold: a trial
+    // execution that is not fails its final checks before it is counted).
+    degree_.assign(nv, 0);
     vflags_.assign(nv, 0);
+    const std::size_t nh = m.num_halfedges();
+    for(std::size_t i = 0; i < nh; ++i) {
+      const H h(static_cast<typename Mesh::size_type>(i));
+      if((garbage && m.is_removed(h)) || removed(h)) continue;
+      const std::size_t t = std::size_t(m.target(h));
+      if(degree_[t] < 255) ++degree_[t];
+      if(m.is_border(h)) vflags_[t] = border;
+    }
     for(std::size_t i = 0; i < nv; ++i) {
-      const V v(static_cast<typename Mesh::size_type>(i));
-      if((garbage && m.is_removed(v)) || removed(v)) continue;
-      const H h0 = m.halfedge(v);
-      if(h0 == Mesh::null_halfedge()) continue;
-      std::size_t d = 0;
-      bool b = false;
-      H h = h0;
-      do { // halfedges around the target, as degree() and is_border(v) walk them
-        ++d;
-        b = b || m.is_border(h);
-        h = m.opposite(m.next(h));
-      } while(h != h0);
-      vflags_[i] = char((d != (b ? 3u : 4u) ? singular : 0) | (b ? border : 0));
+      if(degree_[i] == 0) continue; // isolated, removed or disconnected
+      const bool b = vflags_[i] & border;
+      if(degree_[i] != (b ? 3u : 4u)) vflags_[i] |= singular;
     }
     cut_.assign(ne, 0);
     for(std::size_t i = 0; i < ne; ++i) {
@@ -182,6 +184,7 @@ public:
 
 private:
   std::vector<char> vflags_, cut_, seen_;
+  std::vector<unsigned char> degree_;
   std::vector<F> stack_;
 };
 

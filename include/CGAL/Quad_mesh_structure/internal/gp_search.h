@@ -490,13 +490,13 @@ public:
     mutable bool settled = false;  // the back of bucket(current) is live (no push since)
     // A ring of a power of two buckets: a mask instead of a division per access (the
     // division was the hottest instruction of the search).
-    std::vector<std::pair<std::size_t, unsigned> >& bucket(unsigned d) const { return s->m_buckets[d & s->m_bucket_mask]; }
+    std::vector<std::pair<std::uint32_t, std::uint32_t> >& bucket(unsigned d) const { return s->m_buckets[d & s->m_bucket_mask]; }
     void push(std::size_t v)
     {
       const unsigned d = s->idistance(v);
       const unsigned lb = s->m_astar ? s->lower_bound_to_goal(v) : 0u;
       if(lb == no_distance) return; // the goal's face is out of reach
-      bucket(d + lb).emplace_back(v, d);
+      bucket(d + lb).emplace_back(std::uint32_t(v), d);
       ++count;
       settled = false;
     }
@@ -526,32 +526,41 @@ public:
     unsigned* best = nullptr;
     std::size_t* last = nullptr;
     bool* done = nullptr;
+    mutable unsigned du = 0; // the distance of the vertex examined (the source of its edges)
     template <class G>
-    void examine_vertex(std::size_t, const G&) const
+    void examine_vertex(std::size_t u, const G&) const
     {
       // The key popped bounds every way in left from below: the best one found is the cheapest.
       if(q->current >= *best) *done = true;
+      du = s->idistance(u);
     }
     template <class E, class G>
     void examine_edge(const E& e, const G&) const
     {
       if(*done || e.target != goal) return;
-      const unsigned d = s->idistance(e.source) + s->step_weight(e.target);
+      const unsigned d = du + s->step_weight(e.target);
       if(d < *best) { *best = d; *last = e.source; }
+      // Without a lower bound the first way into the goal is the cheapest: every edge into
+      // a vertex weighs the same (the weight depends on the target's state only) and the
+      // vertices are examined in order of distance. (With A*, the way found first may not be.)
+      if(!s->m_astar) *done = true;
     }
     template <class E, class G>
     void tree_edge(const E& e, const G&) const
     {
-      s->set_idistance(e.target, s->idistance(e.source) + s->step_weight(e.target));
-      s->m_vs[e.target].pred = std::uint32_t(e.source);
+      // A white target has no record of this search yet (only discovered vertices have one).
+      Vstate& r = s->touch(e.target);
+      r.dc = ((du + s->step_weight(e.target)) << 3) | (r.dc & 7u);
+      r.pred = std::uint32_t(e.source);
     }
     template <class E, class G>
     void gray_target(const E& e, const G&) const
     {
-      const unsigned d = s->idistance(e.source) + s->step_weight(e.target);
-      if(d < s->idistance(e.target)) {
-        s->set_idistance(e.target, d);
-        s->m_vs[e.target].pred = std::uint32_t(e.source);
+      const unsigned d = du + s->step_weight(e.target);
+      Vstate& r = s->m_vs[e.target];
+      if(d < (r.dc >> 3)) { // a gray target belongs to this search
+        r.dc = (d << 3) | (r.dc & 7u);
+        r.pred = std::uint32_t(e.source);
         q->push(e.target);
       }
     }
@@ -769,7 +778,7 @@ private:
   std::vector<double> m_dist; // BGL's Dijkstra (non-integral costs) only
   std::vector<std::size_t> m_reached;
   unsigned m_icost = 0;
-  std::vector<std::vector<std::pair<std::size_t, unsigned> > > m_buckets;
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t> > > m_buckets;
   unsigned m_bucket_mask = 0;
   std::vector<std::uint8_t> m_static_ok;
   std::vector<unsigned> m_fv_stamp, m_pe_stamp;
