@@ -548,19 +548,16 @@ public:
     template <class E, class G>
     void tree_edge(const E& e, const G&) const
     {
-      // A white target has no record of this search yet (only discovered vertices have one).
-      Vstate& r = s->touch(e.target);
-      r.dc = ((du + s->step_weight(e.target)) << 3) | (r.dc & 7u);
-      r.pred = std::uint32_t(e.source);
+      s->set_idistance(e.target, du + s->step_weight(e.target));
+      s->m_vs[e.target].pred = std::uint32_t(e.source);
     }
     template <class E, class G>
     void gray_target(const E& e, const G&) const
     {
       const unsigned d = du + s->step_weight(e.target);
-      Vstate& r = s->m_vs[e.target];
-      if(d < (r.dc >> 3)) { // a gray target belongs to this search
-        r.dc = (d << 3) | (r.dc & 7u);
-        r.pred = std::uint32_t(e.source);
+      if(d < s->idistance(e.target)) {
+        s->set_idistance(e.target, d);
+        s->m_vs[e.target].pred = std::uint32_t(e.source);
         q->push(e.target);
       }
     }
