@@ -1,5 +1,6 @@
-// GP-operator search cost (median and p95 over random starts) and the overhead of the BGL
-// breadth-first search against a hand-rolled BFS over the same filtered state-machine graph.
+// GP-operator search cost (median and p95 over random starts), the overhead of the BGL
+// breadth-first search against a hand-rolled BFS over the same filtered state-machine graph,
+// and a closing's first search one-way, goal-directed and bidirectional.
 #include <CGAL/Quad_mesh_structure/generators.h>
 #include <CGAL/Quad_mesh_structure/gp_operator.h>
 #include <CGAL/Quad_mesh_structure/read_quad_mesh.h>
@@ -134,9 +135,69 @@ void bgl_vs_hand_rolled(benchmark::State& state, const std::string& name)
   state.counters["path_mismatches"] = double(mismatches);
 }
 
+// One iteration = the first search of one closing (an open path of 4 straight collapses
+// closed back to its start, collapse cost 2) three ways: one-way Dijkstra, goal-directed
+// (A*) and bidirectional, each on its own finder, in rotating order. Costs must agree.
+void closing_searches(benchmark::State& state, const std::string& name)
+{
+  Mesh* m = shared_mesh(name);
+  if(!m) { state.SkipWithError(("missing mesh " + name).c_str()); return; }
+  QMS::GP_operator_finder<Mesh> one_way(*m), goal_directed(*m), both_ways(*m);
+  QMS::GP_operator_finder<Mesh>* finders[3] = {&one_way, &goal_directed, &both_ways};
+  for(auto* f : finders) f->set_collapse_cost(2);
+  goal_directed.set_goal_directed(true);
+  both_ways.set_bidirectional(true);
+  std::vector<std::vector<std::size_t> > prefixes;
+  for(const Start& s : random_starts(*m, 8192, 11)) {
+    std::vector<std::size_t> p;
+    halfedge_descriptor h = s.h;
+    for(int k = 0; k < 4 && !is_border(h, *m) && !is_border(opposite(h, *m), *m); ++k) {
+      p.push_back(one_way.graph().vertex(h, QMS::Atomic_operation::collapse));
+      h = QMS::next_dual_halfedge(h, QMS::Turn::straight, *m);
+    }
+    if(p.size() == 4) prefixes.push_back(p);
+  }
+  if(prefixes.empty()) { state.SkipWithError("no open path"); return; }
+  auto cost = [](const std::vector<std::size_t>& path) {
+    std::size_t c = 0;
+    for(std::size_t i = 1; i < path.size(); ++i) c += path[i] % 3 == 1 ? 3 : 1;
+    return c;
+  };
+  double t[3] = {0, 0, 0};
+  std::size_t reached[3] = {0, 0, 0}, i = 0, found = 0, mismatches = 0;
+  std::vector<std::size_t> path[3];
+  for(auto _ : state) {
+    const std::vector<std::size_t>& p = prefixes[i % prefixes.size()];
+    bool f[3];
+    for(int pass = 0; pass < 3; ++pass) {
+      const int k = int((i + std::size_t(pass)) % 3);
+      const auto t0 = Clock::now();
+      f[k] = finders[k]->bgl_closing_path(p, path[k]);
+      t[k] += std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+      reached[k] += finders[k]->last_number_of_visited_vertices();
+    }
+    ++i;
+    if(f[0]) ++found;
+    if(f[0] != f[1] || f[0] != f[2] || (f[0] && (cost(path[0]) != cost(path[1]) || cost(path[0]) != cost(path[2]))))
+      ++mismatches;
+  }
+  const double n = double(std::max<std::size_t>(1, i));
+  state.counters["dijkstra_us"] = t[0] / n;
+  state.counters["astar_us"] = t[1] / n;
+  state.counters["bidirectional_us"] = t[2] / n;
+  state.counters["dijkstra_reached"] = double(reached[0]) / n;
+  state.counters["astar_reached"] = double(reached[1]) / n;
+  state.counters["bidirectional_reached"] = double(reached[2]) / n;
+  state.counters["found_pct"] = 100. * double(found) / n;
+  state.counters["cost_mismatches"] = double(mismatches);
+}
+
 } // namespace
 
 static void BM_FindGPOperator_Smoke(benchmark::State& s) { find_operators(s, "torus"); }
+static void BM_ClosingSearches_Smoke(benchmark::State& s) { closing_searches(s, "cube"); }
+static void BM_ClosingSearches_Fertility(benchmark::State& s) { closing_searches(s, "fertility_3357q.off"); }
+static void BM_ClosingSearches_Dragon(benchmark::State& s) { closing_searches(s, "dragon_qex_23157q.obj"); }
 static void BM_BglVsHandRolledBFS_Smoke(benchmark::State& s) { bgl_vs_hand_rolled(s, "torus"); }
 static void BM_FindGPOperator_ShiftedCube(benchmark::State& s) { find_operators(s, "cube"); }
 static void BM_FindGPOperator_Fertility(benchmark::State& s) { find_operators(s, "fertility_3357q.off"); }
@@ -145,6 +206,9 @@ static void BM_BglVsHandRolledBFS_Fertility(benchmark::State& s) { bgl_vs_hand_r
 static void BM_BglVsHandRolledBFS_Dragon(benchmark::State& s) { bgl_vs_hand_rolled(s, "dragon_qex_23157q.obj"); }
 
 BENCHMARK(BM_FindGPOperator_Smoke)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ClosingSearches_Smoke)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ClosingSearches_Fertility)->Unit(benchmark::kMicrosecond)->Iterations(2000);
+BENCHMARK(BM_ClosingSearches_Dragon)->Unit(benchmark::kMicrosecond)->Iterations(1000);
 BENCHMARK(BM_BglVsHandRolledBFS_Smoke)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FindGPOperator_ShiftedCube)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_FindGPOperator_Fertility)->Unit(benchmark::kMicrosecond)->Iterations(2000);

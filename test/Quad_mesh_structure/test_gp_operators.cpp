@@ -13,6 +13,7 @@
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 
 #include <boost/graph/filtered_graph.hpp>
+#include <boost/graph/reverse_graph.hpp>
 #include <boost/graph/graph_concepts.hpp>
 #include <gtest/gtest.h>
 
@@ -24,6 +25,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <tuple>
 #include <random>
 #include <set>
 #include <string>
@@ -242,6 +244,59 @@ TEST(StateMachineGraph, OutEdgesFollowTheAutomaton)
   EXPECT_FALSE(QMS::is_automaton_transition(Op::shift_left, QMS::Turn::left, Op::shift_left));
   EXPECT_FALSE(QMS::is_automaton_transition(Op::shift_left, QMS::Turn::straight, Op::collapse));
   EXPECT_FALSE(QMS::is_automaton_transition(Op::shift_right, QMS::Turn::right, Op::collapse));
+}
+
+// In-edges (the BidirectionalGraph side, searched through boost::reverse_graph) are the
+// out-edges seen from their target: the same multiset, on closed and bordered meshes.
+TEST(StateMachineGraph, InEdgesAreTheOutEdgesReversed)
+{
+  auto check = [](const Mesh& m, const char* name) {
+    SMG g(m);
+    typedef boost::filtered_graph<SMG, boost::keep_all, boost::keep_all> FG;
+    BOOST_CONCEPT_ASSERT((boost::BidirectionalGraphConcept<SMG>));
+    BOOST_CONCEPT_ASSERT((boost::BidirectionalGraphConcept<FG>));
+    typedef std::tuple<std::size_t, std::size_t, int> E;
+    std::vector<E> out, in;
+    for(auto vit = vertices(g).first; vit != vertices(g).second; ++vit) {
+      for(auto e : CGAL::make_range(out_edges(*vit, g))) out.emplace_back(e.source, e.target, int(e.turn));
+      std::size_t n = 0;
+      for(auto e : CGAL::make_range(in_edges(*vit, g))) {
+        EXPECT_EQ(target(e, g), *vit) << name;
+        EXPECT_EQ(g.predecessor_index(*vit / 3, e.turn), e.source / 3) << name; // the table = the walk back
+        in.emplace_back(e.source, e.target, int(e.turn));
+        ++n;
+      }
+      EXPECT_EQ(in_degree(*vit, g), n) << name;
+      EXPECT_EQ(degree(*vit, g), n + out_degree(*vit, g)) << name;
+    }
+    std::sort(out.begin(), out.end());
+    std::sort(in.begin(), in.end());
+    EXPECT_GT(out.size(), 0u) << name;
+    EXPECT_TRUE(out == in) << name << ": " << out.size() << " out-edges, " << in.size() << " in-edges";
+    // The reversed graph's out-edges are the in-edges, sources and targets swapped.
+    const FG fg(g, boost::keep_all(), boost::keep_all());
+    const auto rg = boost::make_reverse_graph(fg);
+    std::vector<std::pair<std::size_t, std::size_t> > reversed, expected;
+    for(const E& e : in) expected.emplace_back(std::get<0>(e), std::get<1>(e));
+    for(auto vit = vertices(g).first; vit != vertices(g).second; ++vit)
+      for(auto e : CGAL::make_range(out_edges(*vit, rg))) {
+        EXPECT_EQ(boost::source(e, rg), *vit) << name;
+        reversed.emplace_back(boost::target(e, rg), *vit);
+      }
+    std::sort(reversed.begin(), reversed.end());
+    std::sort(expected.begin(), expected.end());
+    EXPECT_TRUE(reversed == expected) << name;
+  };
+  Mesh torus, grid;
+  QMS::make_quad_torus(6, 5, torus);
+  QMS::make_quad_grid(3, 4, grid);
+  check(torus, "torus");
+  check(grid, "grid");
+  for(const char* name : {"fertility_3357q.off", "aquadom_827q_bnd.obj"}) {
+    Mesh m;
+    ASSERT_TRUE(load(name, m)) << name;
+    check(m, name);
+  }
 }
 
 TEST(StateMachineGraph, BoundaryHalfedgesHaveNoOutEdges)
@@ -985,6 +1040,89 @@ TEST(GPSearch, GoalDirectedClosingsCostWhatDijkstrasCost)
   }
   std::printf("[gp] goal-directed closings: %zu executed, %zu costs compared\n", executed, compared);
   EXPECT_GT(compared, 20u);
+}
+
+// Bidirectional closings cost what one-way Dijkstra's cost, and are valid GP-operators, on
+// closed and bordered real meshes.
+TEST(GPSearch, BidirectionalClosingsCostWhatDijkstrasCost)
+{
+  auto cost = [](const QMS::GP_operator<Mesh>& op, std::size_t from) {
+    std::size_t c = 0;
+    for(std::size_t i = from; i < op.steps.size(); ++i) c += op.steps[i].operation == Op::collapse ? 3 : 1;
+    return c;
+  };
+  for(const char* name : {"fertility_3357q.off", "aquadom_827q_bnd.obj", "botijo_miq_qex_1056q.obj"}) {
+    Mesh m;
+    ASSERT_TRUE(load(name, m)) << name;
+    const Snapshot before = snapshot(m);
+    std::vector<halfedge_descriptor> hs;
+    for(halfedge_descriptor h : halfedges(m))
+      if(!is_border(h, m) && !is_border(opposite(h, m), m)) hs.push_back(h);
+    std::mt19937 rng(11);
+    std::uniform_int_distribution<std::size_t> pick(0, hs.size() - 1);
+    QMS::GP_operator_finder<Mesh> one_way(m), both_ways(m);
+    one_way.set_collapse_cost(2);
+    both_ways.set_collapse_cost(2);
+    both_ways.set_bidirectional(true);
+    auto interior = [&](const std::vector<Step>& D) { return !D.empty(); };
+    // build_path() without walking off a border: empty if the straight path meets one.
+    auto straight_path = [&](halfedge_descriptor h, Op op, int n) {
+      std::vector<Step> D;
+      for(int k = 0; k < n; ++k) {
+        if(is_border(h, m) || is_border(opposite(h, m), m)) return std::vector<Step>();
+        D.push_back(Step{h, op});
+        if(k + 1 < n) h = QMS::next_dual_halfedge(h, QMS::Turn::straight, m);
+      }
+      return D;
+    };
+    std::size_t compared = 0, executed = 0, fewer = 0;
+    for(int i = 0; i < 60; ++i) {
+      const Op op = i % 3 == 0 ? Op::collapse : i % 3 == 1 ? Op::shift_left : Op::shift_right;
+      const auto D = straight_path(hs[pick(rng)], op, 3);
+      if(!interior(D)) continue;
+      const auto a = one_way.close(D, std::vector<Step>());
+      const auto b = both_ways.close(D, std::vector<Step>());
+      if(a && b && a->number_of_searches == 1 && b->number_of_searches == 1) {
+        ++compared; // the cheapest closing either way
+        EXPECT_EQ(cost(*a, D.size()), cost(*b, D.size())) << name << " path " << i;
+      }
+      if(b) {
+        EXPECT_TRUE(is_automaton_cycle(m, b->steps)) << name;
+        for(std::size_t k = 0; k < D.size(); ++k) {
+          EXPECT_EQ(b->steps[k].halfedge, D[k].halfedge) << name;
+          EXPECT_EQ(b->steps[k].operation, D[k].operation) << name;
+        }
+        Mesh c = m;
+        const auto r = QMS::execute_gp_operator(c, *b);
+        ASSERT_TRUE(r) << name << ": " << QMS::to_string(r.status);
+        EXPECT_EQ(check_result(c, before, b->predicted_removed_faces), "") << name;
+        ++executed;
+      }
+    }
+    // Fewer vertices reached: the same random cycles, searched both ways.
+    QMS::GP_operator_finder<Mesh> cyc_one(m), cyc_both(m);
+    cyc_one.set_collapse_cost(2);
+    cyc_both.set_collapse_cost(2);
+    cyc_both.set_bidirectional(true);
+    std::size_t reached_one = 0, reached_both = 0;
+    for(int i = 0; i < 40; ++i) {
+      const auto D = straight_path(hs[pick(rng)], Op::collapse, 4);
+      if(!interior(D)) continue;
+      std::vector<std::size_t> prefix;
+      for(const Step& s : D) prefix.push_back(cyc_one.graph().vertex(s.halfedge, s.operation));
+      std::vector<std::size_t> p1, p2;
+      const bool f1 = cyc_one.bgl_closing_path(prefix, p1);
+      reached_one += cyc_one.last_number_of_visited_vertices();
+      const bool f2 = cyc_both.bgl_closing_path(prefix, p2);
+      reached_both += cyc_both.last_number_of_visited_vertices();
+      EXPECT_EQ(f1, f2) << name;
+      if(f1 && f2) ++fewer;
+    }
+    std::printf("[gp] %s: bidirectional closings: %zu executed, %zu costs compared; %zu paths: %zu vertices reached one way, %zu both ways\n",
+                name, executed, compared, fewer, reached_one, reached_both);
+    EXPECT_GE(compared, 15u) << name;
+    EXPECT_LT(reached_both, reached_one) << name;
+  }
 }
 
 // ---------------------------------------------------------------------------------------

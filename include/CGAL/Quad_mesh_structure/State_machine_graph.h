@@ -3,9 +3,11 @@
 //
 // Every dual halfedge h of the quad mesh carries three graph vertices, one per state of the
 // automaton of Figure 4 (shift left, collapse, shift right); vertex descriptor
-// 3 * halfedge_index(h) + state. Out-edges are computed on the fly from the automaton, so the
-// graph costs nothing but the halfedge table: a breadth-first search pays only for what it
-// visits. Removed vertices and blocked transitions are expressed with boost::filtered_graph.
+// 3 * halfedge_index(h) + state. Out-edges and in-edges are computed on the fly from the
+// automaton and two tables per halfedge (the continuation and the predecessor for each turn),
+// so a breadth-first search pays only for what it visits, and boost::reverse_graph searches
+// backwards (a BidirectionalGraph). Removed vertices and blocked transitions are expressed
+// with boost::filtered_graph.
 #ifndef CGAL_QUAD_MESH_STRUCTURE_STATE_MACHINE_GRAPH_H
 #define CGAL_QUAD_MESH_STRUCTURE_STATE_MACHINE_GRAPH_H
 
@@ -160,6 +162,43 @@ public:
   /// Builds the graph of `g`: a table from halfedge indices to halfedges, and for every
   /// interior dual halfedge the indices of its straight, left and right continuations, so
   /// that a search reads out-edges from one array instead of walking the mesh.
+  // The transitions into a vertex: automaton_transitions() reversed, over the predecessor
+  // table (dual halfedges without a predecessor for a turn are skipped).
+  class In_edge_iterator
+    : public boost::iterator_facade<In_edge_iterator, State_machine_edge,
+                                    std::forward_iterator_tag, const State_machine_edge&>
+  {
+  public:
+    In_edge_iterator() = default;
+    In_edge_iterator(const State_machine_graph* g, vertex_descriptor v, int k)
+      : m_g(g), m_v(v), m_k(k)
+    {
+      advance();
+    }
+
+  private:
+    friend class boost::iterator_core_access;
+    const State_machine_edge& dereference() const { return m_edge; }
+    bool equal(const In_edge_iterator& o) const { return m_v == o.m_v && m_k == o.m_k; }
+    void increment()
+    {
+      ++m_k;
+      advance();
+    }
+    // Moves to the first existing in-edge from position m_k on.
+    void advance()
+    {
+      for(const int n = in_count(m_v); m_k < n; ++m_k)
+        if(m_g->in_edge(m_v, m_k, m_edge)) return;
+      m_k = 3;
+    }
+
+    const State_machine_graph* m_g = nullptr;
+    vertex_descriptor m_v = 0;
+    int m_k = 3;
+    State_machine_edge m_edge;
+  };
+
   explicit State_machine_graph(const FaceGraph& g)
     : m_g(&g), m_hidx(CGAL::get_initialized_halfedge_index_map(g))
   {
@@ -177,6 +216,12 @@ public:
       for(Turn t : {Turn::straight, Turn::left, Turn::right})
         m_continuation[3 * i + std::size_t(t)] = std::uint32_t(index(next_dual_halfedge(h, t, g)));
     }
+    // Every (halfedge, turn) has at most one predecessor: the continuation is a bijection
+    // per turn (predecessor_index() walks it back).
+    m_predecessor.assign(3 * n, no_continuation);
+    for(std::size_t k = 0; k < m_continuation.size(); ++k)
+      if(m_continuation[k] != no_continuation)
+        m_predecessor[3 * std::size_t(m_continuation[k]) + k % 3] = std::uint32_t(k / 3);
   }
 
   /// The quad mesh of the graph.
@@ -247,6 +292,34 @@ public:
     return std::make_pair(Out_edge_iterator(this, v, 0, n), Out_edge_iterator(this, v, n, n));
   }
 
+  // In-edges (a BidirectionalGraph, for boost::reverse_graph: the backward half of a
+  // bidirectional search). Per state of the vertex entered: the predecessor's state and the
+  // turn, as automaton_transitions() reversed.
+  static int in_count(vertex_descriptor v) { return v % 3 == std::size_t(Atomic_operation::collapse) ? 3 : 2; }
+  bool in_edge(vertex_descriptor v, int k, State_machine_edge& e) const
+  {
+    static constexpr unsigned char in_state[3][3] = {{0, 1, 0}, {0, 1, 2}, {1, 2, 0}};
+    static constexpr unsigned char in_turn[3][3] = {{0, 1, 0}, {2, 0, 1}, {2, 0, 0}};
+    const std::size_t s = v % 3;
+    const unsigned char turn = in_turn[s][k];
+    const std::uint32_t p = m_predecessor[v - s + turn];
+    if(p == no_continuation) return false;
+    e.source = 3 * std::size_t(p) + in_state[s][k];
+    e.target = v;
+    e.turn = Turn(turn);
+    return true;
+  }
+  std::pair<In_edge_iterator, In_edge_iterator> in_edges(vertex_descriptor v) const
+  {
+    return std::make_pair(In_edge_iterator(this, v, 0), In_edge_iterator(this, v, 3));
+  }
+  std::size_t in_degree(vertex_descriptor v) const
+  {
+    std::size_t n = 0;
+    for(auto r = in_edges(v); r.first != r.second; ++r.first) ++n;
+    return n;
+  }
+
 private:
   static constexpr std::uint32_t no_continuation = (std::numeric_limits<std::uint32_t>::max)();
   const FaceGraph* m_g;
@@ -255,6 +328,8 @@ private:
   // 3 * index(h) + turn -> index of next_dual_halfedge(h, turn); no_continuation where h
   // has no out-edge
   std::vector<std::uint32_t> m_continuation;
+  // 3 * index(h) + turn -> index of the dual halfedge whose `turn` continuation is h
+  std::vector<std::uint32_t> m_predecessor;
 };
 
 } // namespace Quad_mesh_structure
@@ -271,7 +346,7 @@ private:
   typedef CGAL::Quad_mesh_structure::State_machine_graph<FaceGraph> G;
 
 public:
-  struct traversal_category : public virtual boost::incidence_graph_tag,
+  struct traversal_category : public virtual boost::bidirectional_graph_tag,
                               public virtual boost::vertex_list_graph_tag
   {};
   typedef std::size_t vertex_descriptor;
@@ -282,9 +357,9 @@ public:
   typedef boost::counting_iterator<std::size_t> vertex_iterator;
   typedef std::size_t degree_size_type;
   typedef std::size_t vertices_size_type;
-  // Not models of BidirectionalGraph / EdgeListGraph: these typedefs exist only because
-  // boost::filtered_graph names them unconditionally.
-  typedef out_edge_iterator in_edge_iterator;
+  typedef typename G::In_edge_iterator in_edge_iterator;
+  // Not a model of EdgeListGraph: this typedef exists only because boost::filtered_graph
+  // names it unconditionally.
   typedef out_edge_iterator edge_iterator;
   typedef std::size_t edges_size_type;
 
@@ -322,6 +397,26 @@ std::size_t out_degree(std::size_t v, const State_machine_graph<FaceGraph>& g)
 
 /// \ingroup PkgQuadMeshStructureGPOperatorsRef
 /// BGL `IncidenceGraph` interface: the source vertex of `e`.
+template <class FaceGraph>
+std::pair<typename State_machine_graph<FaceGraph>::In_edge_iterator,
+          typename State_machine_graph<FaceGraph>::In_edge_iterator>
+in_edges(std::size_t v, const State_machine_graph<FaceGraph>& g)
+{
+  return g.in_edges(v);
+}
+
+template <class FaceGraph>
+std::size_t in_degree(std::size_t v, const State_machine_graph<FaceGraph>& g)
+{
+  return g.in_degree(v);
+}
+
+template <class FaceGraph>
+std::size_t degree(std::size_t v, const State_machine_graph<FaceGraph>& g)
+{
+  return g.in_degree(v) + g.out_degree(v);
+}
+
 template <class FaceGraph>
 std::size_t source(const State_machine_edge& e, const State_machine_graph<FaceGraph>&)
 {

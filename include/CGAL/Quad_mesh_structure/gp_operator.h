@@ -194,6 +194,13 @@ public:
   /// whose searches reach far (default `false`).
   void set_goal_directed(bool b) { m_search->set_goal_directed(b); }
 
+  /// Makes the cost-weighted searches of `set_collapse_cost()` (bucket queue, integral cost)
+  /// that are not goal-directed bidirectional: Dijkstra's algorithm from both ends at once,
+  /// the backward half a `boost::breadth_first_visit` over `boost::reverse_graph` of the same
+  /// filtered graph. The paths cost the same; ties may go another way; it reaches fewer
+  /// vertices (default `false`).
+  void set_bidirectional(bool b) { m_search->set_bidirectional(b); }
+
   /// Forbids shifting `h` (both shift states) in every later search of this finder, as if
   /// passed to every `close()` among the forbidden steps, without the cost of passing it.
   void forbid_shifts_always(halfedge_descriptor h)
@@ -302,6 +309,17 @@ public:
     m_search->new_call();
     m_search->set_prefix(std::vector<std::size_t>(1, v0));
     return m_search->bgl_shortest_path(v0, v0, cycle);
+  }
+  /// The first search of a closing: from the last graph vertex of `prefix` (consecutive
+  /// vertices joined by transitions) back to its first, the other prefix vertices
+  /// excluded, without post-evaluation; `path` receives the last prefix vertex .. the vertex
+  /// before the first. For benchmarks and tests.
+  bool bgl_closing_path(const std::vector<std::size_t>& prefix, std::vector<std::size_t>& path)
+  {
+    m_search->new_call();
+    for(std::size_t i = 1; i < prefix.size(); ++i) m_search->forbid(prefix[i]);
+    m_search->set_prefix(prefix);
+    return m_search->bgl_shortest_path(prefix.back(), prefix.front(), path);
   }
   /// The same search with a hand-rolled BFS over the same filtered graph.
   bool hand_rolled_shortest_cycle(std::size_t v0, std::vector<std::size_t>& cycle)

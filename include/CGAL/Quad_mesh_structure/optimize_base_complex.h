@@ -285,8 +285,18 @@ public:
     // (seed 0); switching back to Dijkstra once below 10,000 quads ended at 1911, 2018, 2010
     // patches. Fertility (3357) reaches as many vertices with it, is 25 % slower for the face
     // search, and got worse over seeds 0-4 at >= 2387 quads (mean 713 patches against 612).
-    std::size_t goal_directed_from_faces = 10000;
+    //
+    // Replaced by the bidirectional closings (below) on every input: on dragon they ended at
+    // 1697, 1656, 1767 patches (4655, 4414, 4673 quads; seeds 0-2) against the goal-directed
+    // search's 1732, 1901, 1969, and searched 8.7 s instead of 12.2 s (seed 0, 2 threads).
+    std::size_t goal_directed_from_faces = (std::numeric_limits<std::size_t>::max)();
     bool goal_directed = false; // set from the input's size
+    // Closings search from both ends (GP_operator_finder::set_bidirectional()): the same
+    // costs, other ties. Fertility reached 19.7 M state-graph vertices instead of 39.8 M
+    // (seed 0), dragon 159 M instead of 298 M with the goal-directed search. Fertility,
+    // seeds 0-4: 160, 135, 212, 171, 216 patches at the end (mean 179) against 211, 249, 222,
+    // 183, 212 (mean 215); at >= 2387 quads, seeds 0-9: mean 633 against 642.
+    bool bidirectional = true;
     // Threads for the helix searches and the first evaluations of a round (the same result
     // with any number).
     std::size_t threads = 1;
@@ -333,6 +343,7 @@ public:
   {
     finder.set_collapse_cost(settings_.collapse_cost);
     finder.set_goal_directed(settings_.goal_directed);
+    finder.set_bidirectional(settings_.bidirectional);
     finder.set_maximum_number_of_searches(settings_.searches_per_closing);
     for(Halfedge_index h : loop_list_) finder.forbid_shifts_always(h);
   }

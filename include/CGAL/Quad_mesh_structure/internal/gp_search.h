@@ -2,6 +2,9 @@
 // boost::filtered_graph), a hand-rolled BFS over the same filtered graph for comparison,
 // and the post-evaluation of a cycle (the paper's face-visit rule with its two exceptions).
 //
+// Cost-weighted searches between two distinct vertices may run from both ends at once
+// (bidirectional_cheapest_path(), the backward half over boost::reverse_graph).
+//
 // Every per-search record is epoch-stamped: starting a search costs O(1) and a search costs
 // what it visits, whatever the mesh size. What a search reads and writes of a graph vertex
 // (colour, distance, predecessor, exclusion) is one 16-byte record instead of five arrays
@@ -18,6 +21,7 @@
 #include <boost/property_map/property_map.hpp>
 #include <limits>
 #include <boost/graph/filtered_graph.hpp>
+#include <boost/graph/reverse_graph.hpp>
 #include <boost/graph/graph_concepts.hpp>
 #include <boost/property_map/property_map.hpp>
 
@@ -46,7 +50,10 @@ public:
   struct Keep_vertex
   {
     const Gp_search* s = nullptr;
-    bool operator()(std::size_t v) const { return s->keep_vertex(v); }
+    // The backward half of a bidirectional search must enter its goal, the forward half's
+    // source, which is excluded (a prefix vertex).
+    std::size_t allowed = gp_npos;
+    bool operator()(std::size_t v) const { return v == allowed || s->keep_vertex(v); }
   };
   struct Keep_transition
   {
@@ -166,9 +173,9 @@ public:
   }
 
   const Graph& graph() const { return m_c.smg; }
-  Filtered_graph filtered_graph() const
+  Filtered_graph filtered_graph(std::size_t allowed = gp_npos) const
   {
-    return Filtered_graph(m_c.smg, Keep_transition{this}, Keep_vertex{this});
+    return Filtered_graph(m_c.smg, Keep_transition{this}, Keep_vertex{this, allowed});
   }
 
   // Static exclusions (Section 2.3, "Feature and singularity preservation").
@@ -595,6 +602,266 @@ public:
     return last != gp_npos && reconstruct(src, last, path);
   }
 
+  // ---- Bidirectional Dijkstra (Pohl 1971): the bucket-queue search of
+  // bucket_cheapest_path() from the source, and the same search from the goal over
+  // boost::reverse_graph of the same filtered graph, each a boost::breadth_first_visit
+  // resumed one distance level at a time (the smaller queue goes next), until the cheapest
+  // meeting found costs no more than the two closest unsettled keys together. Cheapest
+  // paths cost the same as one-way Dijkstra's (ties may go another way). Measured on the
+  // optimizer's closings, the vertices within half the cost of the source and of the goal
+  // were 61 % of those the one-way search reached on fertility and 36 % on dragon.
+  //
+  // Backward records: B(v) is the cost of the way on from v to the goal (the weights of the
+  // vertices after v), `pred` the next vertex towards the goal.
+  Vstate& touch_b(std::size_t v)
+  {
+    Vstate& r = m_vb[v];
+    if(r.stamp != m_epoch) {
+      r.stamp = m_epoch;
+      r.dc = (no_distance << 3) | unsigned(boost::white_color);
+      m_reached_b.push_back(v);
+    }
+    return r;
+  }
+  unsigned bdistance(std::size_t v) const
+  {
+    const Vstate& r = m_vb[v];
+    return r.stamp == m_epoch ? (r.dc >> 3) : no_distance;
+  }
+  void set_bdistance(std::size_t v, unsigned d)
+  {
+    Vstate& r = touch_b(v);
+    r.dc = (d << 3) | (r.dc & 7u);
+  }
+  struct Color_map_b
+  {
+    typedef std::size_t key_type;
+    typedef boost::default_color_type value_type;
+    typedef value_type reference;
+    typedef boost::read_write_property_map_tag category;
+    Gp_search* s = nullptr;
+    friend value_type get(const Color_map_b& m, std::size_t v) { return m.s->color_b(v); }
+    friend void put(const Color_map_b& m, std::size_t v, value_type c) { m.s->set_color_b(v, c); }
+  };
+  boost::default_color_type color_b(std::size_t v) const
+  {
+    const Vstate& r = m_vb[v];
+    return r.stamp == m_epoch ? boost::default_color_type(r.dc & 7u) : boost::white_color;
+  }
+  void set_color_b(std::size_t v, boost::default_color_type c)
+  {
+    Vstate& r = touch_b(v);
+    r.dc = (r.dc & ~7u) | unsigned(c);
+  }
+  // One direction's bucket queue; empty() also turns true once the closest live entry lies
+  // beyond `limit` (the pause that lets the other direction go), or when the search is done.
+  struct Bidi_buffer
+  {
+    typedef std::size_t value_type;
+    typedef std::size_t size_type;
+    Gp_search* s = nullptr;
+    bool backward = false;
+    std::size_t end = gp_npos; // the other direction's start: reached, never expanded
+    std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t> > >* buckets = nullptr;
+    unsigned mask = 0;
+    const bool* done = nullptr;
+    unsigned limit = 0;
+    mutable unsigned current = 0;
+    mutable std::size_t count = 0;
+    mutable bool settled = false;
+    unsigned dist(std::size_t v) const { return backward ? s->bdistance(v) : s->idistance(v); }
+    std::vector<std::pair<std::uint32_t, std::uint32_t> >& bucket(unsigned d) const { return (*buckets)[d & mask]; }
+    void push(std::size_t v)
+    {
+      if(v == end) return;
+      bucket(dist(v)).emplace_back(std::uint32_t(v), dist(v));
+      ++count;
+      settled = false;
+    }
+    void settle() const
+    {
+      if(settled) return;
+      while(count > 0) {
+        auto& b = bucket(current);
+        if(b.empty()) { ++current; continue; }
+        if(dist(b.back().first) == b.back().second) { settled = true; return; }
+        b.pop_back();
+        --count;
+      }
+    }
+    std::size_t top() const { settle(); return bucket(current).back().first; }
+    void pop() { settle(); bucket(current).pop_back(); --count; settled = false; }
+    bool empty() const { if(*done) return true; settle(); return count == 0 || current > limit; }
+    std::size_t size() const { return count; }
+    bool exhausted() const { settle(); return count == 0; }
+    unsigned key() const { settle(); return count == 0 ? no_distance : current; }
+  };
+  struct Bidi_meeting
+  {
+    unsigned cost = (std::numeric_limits<unsigned>::max)();
+    std::size_t forward = gp_npos, backward = gp_npos; // the edge forward -> backward joining the halves
+    void offer(unsigned c, std::size_t f, std::size_t b)
+    {
+      if(c < cost) { cost = c; forward = f; backward = b; }
+    }
+  };
+  struct Bidi_forward_visitor : public boost::default_bfs_visitor
+  {
+    Gp_search* s = nullptr;
+    Bidi_meeting* meet = nullptr;
+    const Bidi_buffer* q = nullptr;
+    unsigned other_key = 0; // the backward direction's closest unsettled key
+    bool* done = nullptr;
+    mutable unsigned du = 0;
+    template <class G>
+    void examine_vertex(std::size_t u, const G&) const
+    {
+      if(q->current + other_key >= meet->cost) *done = true;
+      du = s->idistance(u);
+    }
+    template <class E, class G>
+    void examine_edge(const E& e, const G&) const
+    {
+      const unsigned b = s->bdistance(e.target);
+      if(b != no_distance) meet->offer(du + s->step_weight(e.target) + b, e.source, e.target);
+    }
+    template <class E, class G>
+    void tree_edge(const E& e, const G&) const
+    {
+      s->set_idistance(e.target, du + s->step_weight(e.target));
+      s->m_vs[e.target].pred = std::uint32_t(e.source);
+    }
+    template <class E, class G>
+    void gray_target(const E& e, const G&) const
+    {
+      const unsigned d = du + s->step_weight(e.target);
+      if(d < s->idistance(e.target)) {
+        s->set_idistance(e.target, d);
+        s->m_vs[e.target].pred = std::uint32_t(e.source);
+        const_cast<Bidi_buffer*>(q)->push(e.target);
+      }
+    }
+  };
+  // Over the reverse graph: an edge w -> p there is the transition p -> w, which costs w's
+  // weight.
+  struct Bidi_backward_visitor : public boost::default_bfs_visitor
+  {
+    Gp_search* s = nullptr;
+    Bidi_meeting* meet = nullptr;
+    const Bidi_buffer* q = nullptr;
+    unsigned other_key = 0;
+    bool* done = nullptr;
+    mutable unsigned bw = 0; // B(w) + w's weight: what the way through w costs from a predecessor on
+    template <class G>
+    void examine_vertex(std::size_t w, const G&) const
+    {
+      if(q->current + other_key >= meet->cost) *done = true;
+      bw = s->bdistance(w) + s->step_weight(w);
+    }
+    template <class E, class G>
+    void examine_edge(const E& e, const G& g) const
+    {
+      const std::size_t p = boost::target(e, g);
+      const unsigned f = s->idistance(p);
+      if(f != no_distance) meet->offer(f + bw, p, boost::source(e, g));
+    }
+    template <class E, class G>
+    void tree_edge(const E& e, const G& g) const
+    {
+      const std::size_t p = boost::target(e, g);
+      s->set_bdistance(p, bw);
+      s->m_vb[p].pred = std::uint32_t(boost::source(e, g));
+    }
+    template <class E, class G>
+    void gray_target(const E& e, const G& g) const
+    {
+      const std::size_t p = boost::target(e, g);
+      if(bw < s->bdistance(p)) {
+        s->set_bdistance(p, bw);
+        s->m_vb[p].pred = std::uint32_t(boost::source(e, g));
+        const_cast<Bidi_buffer*>(q)->push(p);
+      }
+    }
+  };
+
+  // Whether cost-weighted searches between distinct vertices run in both directions.
+  void set_bidirectional(bool b) { m_bidirectional = b; }
+  bool bidirectional() const { return m_bidirectional; }
+
+  bool bidirectional_cheapest_path(std::size_t src, std::size_t goal, std::vector<std::size_t>& path)
+  {
+    new_search_epoch();
+    m_reached_b.clear();
+    if(m_vb.size() != m_vs.size()) m_vb.assign(m_vs.size(), Vstate());
+    std::size_t ring = 1;
+    while(ring < m_icost + 3) ring *= 2;
+    m_buckets.resize(ring);
+    m_buckets_b.resize(ring);
+    for(auto& b : m_buckets) b.clear();
+    for(auto& b : m_buckets_b) b.clear();
+    bool done = false;
+    Bidi_meeting meet;
+    Bidi_buffer F, B;
+    F.s = B.s = this;
+    F.done = B.done = &done;
+    F.mask = B.mask = unsigned(ring - 1);
+    F.buckets = &m_buckets;
+    B.buckets = &m_buckets_b;
+    B.backward = true;
+    F.end = goal;
+    B.end = src;
+    Bidi_forward_visitor fv;
+    fv.s = this;
+    fv.meet = &meet;
+    fv.q = &F;
+    fv.done = &done;
+    Bidi_backward_visitor bv;
+    bv.s = this;
+    bv.meet = &meet;
+    bv.q = &B;
+    bv.done = &done;
+    Color_map cm;
+    cm.s = this;
+    Color_map_b cmb;
+    cmb.s = this;
+    set_idistance(src, 0u);
+    m_vs[src].pred = std::uint32_t(src);
+    set_bdistance(goal, 0u);
+    m_vb[goal].pred = std::uint32_t(goal);
+    const Filtered_graph fg = filtered_graph();
+    const Filtered_graph bg = filtered_graph(src);
+    const auto rg = boost::make_reverse_graph(bg);
+    const std::size_t* none = nullptr;
+    // Seeds both queues (limit 0: the sources only), then one level of the smaller queue
+    // at a time.
+    F.limit = 0;
+    boost::breadth_first_visit(fg, &src, &src + 1, F, fv, cm);
+    B.limit = 0;
+    bv.other_key = F.key();
+    boost::breadth_first_visit(rg, &goal, &goal + 1, B, bv, cmb);
+    while(!done) {
+      if(F.exhausted() || B.exhausted()) break; // the meeting found, if any, is the cheapest
+      if(F.key() + B.key() >= meet.cost) break;
+      if(F.size() <= B.size()) {
+        F.limit = F.key();
+        fv.other_key = B.key();
+        boost::breadth_first_visit(fg, none, none, F, fv, cm);
+      } else {
+        B.limit = B.key();
+        bv.other_key = F.key();
+        boost::breadth_first_visit(rg, none, none, B, bv, cmb);
+      }
+    }
+    m_last_visited = m_reached.size() + m_reached_b.size();
+    if(meet.forward == gp_npos) return false;
+    if(!reconstruct(src, meet.forward, path)) return false;
+    for(std::size_t v = meet.backward; v != goal; v = m_vb[v].pred) {
+      path.push_back(v);
+      if(path.size() > m_reached.size() + m_reached_b.size() || m_vb[v].pred == v) return false; // cannot happen
+    }
+    return true;
+  }
+
   // The vertices the last failed search reached: none of them leads to the goal.
   const std::vector<std::size_t>& last_reached() const { return m_reached; }
 
@@ -608,26 +875,14 @@ public:
   {
     if(!keep_vertex(goal)) return true; // filtered_graph drops every edge into it
     if(++m_back_epoch == 0) { std::fill(m_back_stamp.begin(), m_back_stamp.end(), 0u); m_back_epoch = 1; }
-    // (state of the predecessor, turn) per state of the vertex entered: automaton_transitions() reversed
-    static constexpr unsigned char n_in[3] = {2, 3, 2};
-    static constexpr unsigned char in_state[3][3] = {{0, 1, 0}, {0, 1, 2}, {1, 2, 0}};
-    static constexpr Turn in_turn[3][3] = {{Turn::straight, Turn::left, Turn::straight},
-                                           {Turn::right, Turn::straight, Turn::left},
-                                           {Turn::right, Turn::straight, Turn::straight}};
     m_back_queue.clear();
     m_back_queue.push_back(goal);
     m_back_stamp[goal] = m_back_epoch;
     for(std::size_t head = 0; head < m_back_queue.size(); ++head) {
       const std::size_t w = m_back_queue[head];
-      const std::size_t sw = w % 3;
-      for(int k = 0; k < n_in[sw]; ++k) {
-        const std::size_t p = m_c.smg.predecessor_index(w / 3, in_turn[sw][k]);
-        if(p == std::size_t(-1)) continue;
+      for(int k = 0; k < Graph::in_count(w); ++k) {
         State_machine_edge e;
-        e.source = 3 * p + in_state[sw][k];
-        e.target = w;
-        e.turn = in_turn[sw][k];
-        if(!keep_transition(e)) continue;
+        if(!m_c.smg.in_edge(w, k, e) || !keep_transition(e)) continue;
         if(e.source == src) return false;
         if(!keep_vertex(e.source) || m_back_stamp[e.source] == m_back_epoch) continue;
         m_back_stamp[e.source] = m_back_epoch;
@@ -646,8 +901,10 @@ public:
       m_reached.clear(); // last_reached(): this search reached nothing forwards
       return false;
     }
-    if(m_collapse_cost > 0)
+    if(m_collapse_cost > 0) {
+      if(m_icost > 0 && m_bidirectional && !m_astar && src != goal) return bidirectional_cheapest_path(src, goal, path);
       return m_icost > 0 ? bucket_cheapest_path(src, goal, path) : bgl_cheapest_path(src, goal, path);
+    }
     new_search_epoch();
     m_queue.clear();
     bool done = false;
@@ -765,6 +1022,7 @@ private:
 public:
   // Read by the property maps' free get/put (friends of those maps, not of this class).
   std::vector<Vstate> m_vs;
+  std::vector<Vstate> m_vb; // backward records of bidirectional_cheapest_path()
 
 private:
   const Context& m_c;
@@ -774,6 +1032,10 @@ private:
   double m_collapse_cost = 0;
   std::vector<double> m_dist; // BGL's Dijkstra (non-integral costs) only
   std::vector<std::size_t> m_reached;
+  // bidirectional_cheapest_path(): the backward records and what they reached
+  bool m_bidirectional = false;
+  std::vector<std::size_t> m_reached_b;
+  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t> > > m_buckets_b;
   unsigned m_icost = 0;
   std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t> > > m_buckets;
   unsigned m_bucket_mask = 0;
