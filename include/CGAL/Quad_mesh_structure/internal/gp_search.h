@@ -709,7 +709,7 @@ public:
   {
     Gp_search* s = nullptr;
     Bidi_meeting* meet = nullptr;
-    const Bidi_buffer* q = nullptr;
+    Bidi_buffer* q = nullptr;
     unsigned other_key = 0; // the backward direction's closest unsettled key
     bool* done = nullptr;
     mutable unsigned du = 0;
@@ -738,7 +738,7 @@ public:
       if(d < s->idistance(e.target)) {
         s->set_idistance(e.target, d);
         s->m_vs[e.target].pred = std::uint32_t(e.source);
-        const_cast<Bidi_buffer*>(q)->push(e.target);
+        q->push(e.target);
       }
     }
   };
@@ -748,7 +748,7 @@ public:
   {
     Gp_search* s = nullptr;
     Bidi_meeting* meet = nullptr;
-    const Bidi_buffer* q = nullptr;
+    Bidi_buffer* q = nullptr;
     unsigned other_key = 0;
     bool* done = nullptr;
     mutable unsigned bw = 0; // B(w) + w's weight: what the way through w costs from a predecessor on
@@ -779,7 +779,7 @@ public:
       if(bw < s->bdistance(p)) {
         s->set_bdistance(p, bw);
         s->m_vb[p].pred = std::uint32_t(boost::source(e, g));
-        const_cast<Bidi_buffer*>(q)->push(p);
+        q->push(p);
       }
     }
   };
