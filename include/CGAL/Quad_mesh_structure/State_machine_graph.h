@@ -106,7 +106,7 @@ struct State_machine_edge
 /// \ingroup PkgQuadMeshStructureGPOperatorsRef
 /// The state-machine graph of a quad mesh (Figure 7(a)): a directed graph with three vertices
 /// per dual halfedge whose paths are exactly the dual paths compatible with the automaton
-/// of Figure 4. Models `IncidenceGraph` and `VertexListGraph` through the
+/// of Figure 4. Models `BidirectionalGraph` and `VertexListGraph` through the
 /// `boost::graph_traits` specialization below.
 ///
 /// The graph refers to the halfedges of `g` when it is built; it must be rebuilt after the
@@ -159,17 +159,15 @@ public:
     State_machine_edge m_edge;
   };
 
-  /// Builds the graph of `g`: a table from halfedge indices to halfedges, and for every
-  /// interior dual halfedge the indices of its straight, left and right continuations, so
-  /// that a search reads out-edges from one array instead of walking the mesh.
-  // The transitions into a vertex: automaton_transitions() reversed, over the predecessor
-  // table (dual halfedges without a predecessor for a turn are skipped).
+  /// In-edge iterator: enumerates the automaton transitions into the target state, over the
+  /// predecessor table (dual halfedges without a predecessor for a turn are skipped).
   class In_edge_iterator
     : public boost::iterator_facade<In_edge_iterator, State_machine_edge,
                                     std::forward_iterator_tag, const State_machine_edge&>
   {
   public:
     In_edge_iterator() = default;
+    /// The iterator at the first in-edge of `v` in `g` from position `k` on (`k == 3`: past the end).
     In_edge_iterator(const State_machine_graph* g, vertex_descriptor v, int k)
       : m_g(g), m_v(v), m_k(k)
     {
@@ -199,6 +197,9 @@ public:
     State_machine_edge m_edge;
   };
 
+  /// Builds the graph of `g`: a table from halfedge indices to halfedges, and for every
+  /// interior dual halfedge the indices of its straight, left and right continuations and of its predecessors for each
+  /// turn, so that a search reads out-edges and in-edges from arrays instead of walking the mesh.
   explicit State_machine_graph(const FaceGraph& g)
     : m_g(&g), m_hidx(CGAL::get_initialized_halfedge_index_map(g))
   {
@@ -292,10 +293,11 @@ public:
     return std::make_pair(Out_edge_iterator(this, v, 0, n), Out_edge_iterator(this, v, n, n));
   }
 
-  // In-edges (a BidirectionalGraph, for boost::reverse_graph: the backward half of a
-  // bidirectional search). Per state of the vertex entered: the predecessor's state and the
-  // turn, as automaton_transitions() reversed.
+  /// Positions of the in-edge table of `v` (3 into the collapse state, 2 into a shift); a
+  /// position is an edge only if the predecessor exists (see `in_edge()`).
   static int in_count(vertex_descriptor v) { return v % 3 == std::size_t(Atomic_operation::collapse) ? 3 : 2; }
+  /// The `k`-th possible transition into `v` (the automaton reversed: the predecessor's state
+  /// and the turn for the state entered) in `e`; `false` if that predecessor does not exist.
   bool in_edge(vertex_descriptor v, int k, State_machine_edge& e) const
   {
     static constexpr unsigned char in_state[3][3] = {{0, 1, 0}, {0, 1, 2}, {1, 2, 0}};
@@ -309,10 +311,13 @@ public:
     e.turn = Turn(turn);
     return true;
   }
+  /// The in-edges of `v` (a `BidirectionalGraph`, so that `boost::reverse_graph` searches
+  /// backwards).
   std::pair<In_edge_iterator, In_edge_iterator> in_edges(vertex_descriptor v) const
   {
     return std::make_pair(In_edge_iterator(this, v, 0), In_edge_iterator(this, v, 3));
   }
+  /// The number of in-edges of `v`.
   std::size_t in_degree(vertex_descriptor v) const
   {
     std::size_t n = 0;
@@ -396,7 +401,7 @@ std::size_t out_degree(std::size_t v, const State_machine_graph<FaceGraph>& g)
 }
 
 /// \ingroup PkgQuadMeshStructureGPOperatorsRef
-/// BGL `IncidenceGraph` interface: the source vertex of `e`.
+/// BGL `BidirectionalGraph` interface: the in-edges of `v`.
 template <class FaceGraph>
 std::pair<typename State_machine_graph<FaceGraph>::In_edge_iterator,
           typename State_machine_graph<FaceGraph>::In_edge_iterator>
@@ -405,18 +410,24 @@ in_edges(std::size_t v, const State_machine_graph<FaceGraph>& g)
   return g.in_edges(v);
 }
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
+/// BGL `BidirectionalGraph` interface: the number of in-edges of `v`.
 template <class FaceGraph>
 std::size_t in_degree(std::size_t v, const State_machine_graph<FaceGraph>& g)
 {
   return g.in_degree(v);
 }
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
+/// BGL `BidirectionalGraph` interface: in-degree plus out-degree of `v`.
 template <class FaceGraph>
 std::size_t degree(std::size_t v, const State_machine_graph<FaceGraph>& g)
 {
   return g.in_degree(v) + g.out_degree(v);
 }
 
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
+/// BGL `IncidenceGraph` interface: the source vertex of `e`.
 template <class FaceGraph>
 std::size_t source(const State_machine_edge& e, const State_machine_graph<FaceGraph>&)
 {
