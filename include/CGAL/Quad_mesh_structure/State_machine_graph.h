@@ -343,7 +343,7 @@ private:
 /// \cond SKIP_IN_MANUAL
 namespace boost {
 
-/// `IncidenceGraph` and `VertexListGraph` traits of the state-machine graph.
+/// `BidirectionalGraph` (hence `IncidenceGraph`) and `VertexListGraph` traits of the state-machine graph.
 template <class FaceGraph>
 struct graph_traits<CGAL::Quad_mesh_structure::State_machine_graph<FaceGraph> >
 {
