@@ -1042,8 +1042,8 @@ TEST(GPSearch, GoalDirectedClosingsCostWhatDijkstrasCost)
   EXPECT_GT(compared, 20u);
 }
 
-// Bidirectional closings cost what one-way Dijkstra's cost, and are valid GP-operators, on
-// closed and bordered real meshes.
+// Bidirectional closings and cycles cost what one-way Dijkstra's cost, and are valid
+// GP-operators, on closed and bordered real meshes.
 TEST(GPSearch, BidirectionalClosingsCostWhatDijkstrasCost)
 {
   auto cost = [](const QMS::GP_operator<Mesh>& op, std::size_t from) {
@@ -1099,6 +1099,28 @@ TEST(GPSearch, BidirectionalClosingsCostWhatDijkstrasCost)
         ++executed;
       }
     }
+    // Cycles through one start (find(): the search's source is its goal) cost the same too.
+    std::size_t cycles = 0;
+    for(int i = 0; i < 60; ++i) {
+      const halfedge_descriptor h = hs[pick(rng)];
+      const Op op = i % 3 == 0 ? Op::collapse : i % 3 == 1 ? Op::shift_left : Op::shift_right;
+      const auto a = one_way.find(h, op);
+      const auto b = both_ways.find(h, op);
+      if(a && b && a->number_of_searches == 1 && b->number_of_searches == 1) {
+        ++cycles;
+        EXPECT_EQ(cost(*a, 0), cost(*b, 0)) << name << " start " << i;
+      }
+      if(b) {
+        EXPECT_TRUE(is_automaton_cycle(m, b->steps)) << name;
+        EXPECT_EQ(b->steps.front().halfedge, h) << name;
+        EXPECT_EQ(b->steps.front().operation, op) << name;
+        Mesh c = m;
+        const auto r = QMS::execute_gp_operator(c, *b);
+        ASSERT_TRUE(r) << name << ": " << QMS::to_string(r.status);
+        EXPECT_EQ(check_result(c, before, b->predicted_removed_faces), "") << name;
+      }
+    }
+    EXPECT_GE(cycles, 15u) << name;
     // Fewer vertices reached: the same random cycles, searched both ways.
     QMS::GP_operator_finder<Mesh> cyc_one(m), cyc_both(m);
     cyc_one.set_collapse_cost(2);
@@ -1118,8 +1140,8 @@ TEST(GPSearch, BidirectionalClosingsCostWhatDijkstrasCost)
       EXPECT_EQ(f1, f2) << name;
       if(f1 && f2) ++fewer;
     }
-    std::printf("[gp] %s: bidirectional closings: %zu executed, %zu costs compared; %zu paths: %zu vertices reached one way, %zu both ways\n",
-                name, executed, compared, fewer, reached_one, reached_both);
+    std::printf("[gp] %s: bidirectional closings: %zu executed, %zu costs compared, %zu cycles compared; %zu paths: %zu vertices reached one way, %zu both ways\n",
+                name, executed, compared, cycles, fewer, reached_one, reached_both);
     EXPECT_GE(compared, 15u) << name;
     EXPECT_LT(reached_both, reached_one) << name;
   }

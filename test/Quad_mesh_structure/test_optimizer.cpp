@@ -353,8 +353,8 @@ TEST(OptimizerSharedMeshes, FertilityBeatsThePapersPointOnBothAxes)
   ASSERT_TRUE(qms_test::read_shared_mesh("fertility_3357q.off", input));
   const auto valences = QMS::singular_valences(input);
   std::size_t best = (std::numeric_limits<std::size_t>::max)();
-  // The best of seeds 0-4. Measured with the bidirectional closings, seeds 0-9: 733, 703,
-  // 641, 502, 446, 690, 712, 710, 714, 480 patches (mean 633; one-way Dijkstra before: 717,
+  // The best of seeds 0-4. Measured with the bidirectional searches, seeds 0-9: 733, 703,
+  // 669, 502, 446, 661, 725, 710, 714, 480 patches (mean 634; one-way Dijkstra before: 717,
   // 504, 621, 502, 717, 712, 714, 732, 725, 480, mean 642): which seeds win moves with the ties.
   for(std::uint32_t seed = 0; seed < 5; ++seed) {
     Mesh m = input;

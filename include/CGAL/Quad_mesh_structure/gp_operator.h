@@ -195,10 +195,11 @@ public:
   void set_goal_directed(bool b) { m_search->set_goal_directed(b); }
 
   /// Makes the cost-weighted searches of `set_collapse_cost()` (bucket queue, integral cost)
-  /// that are not goal-directed bidirectional: Dijkstra's algorithm from both ends at once,
-  /// the backward half a `boost::breadth_first_visit` over `boost::reverse_graph` of the same
-  /// filtered graph. The paths cost the same; ties may go another way; it reaches fewer
-  /// vertices (default `false`).
+  /// that are not goal-directed bidirectional: Dijkstra's algorithm from both ends at once
+  /// (for a cycle, `find()`, from the start forwards and backwards), the backward half a
+  /// `boost::breadth_first_visit` over `boost::reverse_graph` of the same filtered graph.
+  /// The paths cost the same; ties may go another way; it reaches fewer vertices (default
+  /// `false`).
   void set_bidirectional(bool b) { m_search->set_bidirectional(b); }
 
   /// Forbids shifting `h` (both shift states) in every later search of this finder, as if

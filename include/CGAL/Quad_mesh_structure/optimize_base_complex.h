@@ -295,7 +295,10 @@ public:
     // costs, other ties. Fertility reached 19.7 M state-graph vertices instead of 39.8 M
     // (seed 0), dragon 159 M instead of 298 M with the goal-directed search. Fertility,
     // seeds 0-4: 160, 135, 212, 171, 216 patches at the end (mean 179) against 211, 249, 222,
-    // 183, 212 (mean 215); at >= 2387 quads, seeds 0-9: mean 633 against 642.
+    // 183, 212 (mean 215); at >= 2387 quads, seeds 0-9: mean 633 against 642. Searches
+    // whose source is their goal (cycles) too: fertility took 1.29-1.32 s instead of
+    // 1.41-1.48 s with them one-way (the same output), dragon 12.6 and 14.2 s instead of 17.2
+    // and 23.9 s, ending at 1738, 1706, 1932 patches (seeds 0-2) instead of 1697, 1656, 1767.
     bool bidirectional = true;
     // Threads for the helix searches and the first evaluations of a round (the same result
     // with any number).

@@ -2,8 +2,8 @@
 // boost::filtered_graph), a hand-rolled BFS over the same filtered graph for comparison,
 // and the post-evaluation of a cycle (the paper's face-visit rule with its two exceptions).
 //
-// Cost-weighted searches between two distinct vertices may run from both ends at once
-// (bidirectional_cheapest_path(), the backward half over boost::reverse_graph).
+// Cost-weighted searches may run from both ends at once (bidirectional_cheapest_path(), the
+// backward half over boost::reverse_graph; a cycle's ends are its start).
 //
 // Every per-search record is epoch-stamped: starting a search costs O(1) and a search costs
 // what it visits, whatever the mesh size. What a search reads and writes of a graph vertex
@@ -661,7 +661,8 @@ public:
     typedef std::size_t size_type;
     Gp_search* s = nullptr;
     bool backward = false;
-    std::size_t end = gp_npos; // the other direction's start: reached, never expanded
+    std::size_t end = gp_npos;  // the other direction's start: reached, never expanded ...
+    std::size_t root = gp_npos; // ... unless it is this direction's own (a cycle: src == goal)
     std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t> > >* buckets = nullptr;
     unsigned mask = 0;
     const bool* done = nullptr;
@@ -673,7 +674,7 @@ public:
     std::vector<std::pair<std::uint32_t, std::uint32_t> >& bucket(unsigned d) const { return (*buckets)[d & mask]; }
     void push(std::size_t v)
     {
-      if(v == end) return;
+      if(v == end && v != root) return;
       bucket(dist(v)).emplace_back(std::uint32_t(v), dist(v));
       ++count;
       settled = false;
@@ -808,8 +809,8 @@ public:
     F.buckets = &m_buckets;
     B.buckets = &m_buckets_b;
     B.backward = true;
-    F.end = goal;
-    B.end = src;
+    F.end = B.root = goal;
+    B.end = F.root = src;
     Bidi_forward_visitor fv;
     fv.s = this;
     fv.meet = &meet;
@@ -902,7 +903,7 @@ public:
       return false;
     }
     if(m_collapse_cost > 0) {
-      if(m_icost > 0 && m_bidirectional && !m_astar && src != goal) return bidirectional_cheapest_path(src, goal, path);
+      if(m_icost > 0 && m_bidirectional && !m_astar) return bidirectional_cheapest_path(src, goal, path);
       return m_icost > 0 ? bucket_cheapest_path(src, goal, path) : bgl_cheapest_path(src, goal, path);
     }
     new_search_epoch();
