@@ -73,21 +73,25 @@ public:
     std::uint32_t forbid = 0;
   };
   static constexpr std::uint32_t no_distance = (1u << 29) - 1;
-  Vstate& touch(std::size_t v)
+  // The record of `v` in `records` (the forward m_vs or the backward m_vb), made current
+  // (listed in `reached`) on first touch in this search.
+  Vstate& touch_in(std::vector<Vstate>& records, std::vector<std::size_t>& reached, std::size_t v)
   {
-    Vstate& r = m_vs[v];
+    Vstate& r = records[v];
     if(r.stamp != m_epoch) {
       r.stamp = m_epoch;
       r.dc = (no_distance << 3) | unsigned(boost::white_color);
-      m_reached.push_back(v);
+      reached.push_back(v);
     }
     return r;
   }
-  boost::default_color_type color(std::size_t v) const
+  boost::default_color_type color_in(const std::vector<Vstate>& records, std::size_t v) const
   {
-    const Vstate& r = m_vs[v];
+    const Vstate& r = records[v];
     return r.stamp == m_epoch ? boost::default_color_type(r.dc & 7u) : boost::white_color;
   }
+  Vstate& touch(std::size_t v) { return touch_in(m_vs, m_reached, v); }
+  boost::default_color_type color(std::size_t v) const { return color_in(m_vs, v); }
   void set_color(std::size_t v, boost::default_color_type c)
   {
     Vstate& r = touch(v);
@@ -613,16 +617,7 @@ public:
   //
   // Backward records: B(v) is the cost of the way on from v to the goal (the weights of the
   // vertices after v), `pred` the next vertex towards the goal.
-  Vstate& touch_b(std::size_t v)
-  {
-    Vstate& r = m_vb[v];
-    if(r.stamp != m_epoch) {
-      r.stamp = m_epoch;
-      r.dc = (no_distance << 3) | unsigned(boost::white_color);
-      m_reached_b.push_back(v);
-    }
-    return r;
-  }
+  Vstate& touch_b(std::size_t v) { return touch_in(m_vb, m_reached_b, v); }
   unsigned bdistance(std::size_t v) const
   {
     const Vstate& r = m_vb[v];
@@ -643,11 +638,7 @@ public:
     friend value_type get(const Color_map_b& m, std::size_t v) { return m.s->color_b(v); }
     friend void put(const Color_map_b& m, std::size_t v, value_type c) { m.s->set_color_b(v, c); }
   };
-  boost::default_color_type color_b(std::size_t v) const
-  {
-    const Vstate& r = m_vb[v];
-    return r.stamp == m_epoch ? boost::default_color_type(r.dc & 7u) : boost::white_color;
-  }
+  boost::default_color_type color_b(std::size_t v) const { return color_in(m_vb, v); }
   void set_color_b(std::size_t v, boost::default_color_type c)
   {
     Vstate& r = touch_b(v);
