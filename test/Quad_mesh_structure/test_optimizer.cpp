@@ -1,6 +1,9 @@
 // The base-complex optimizer (issues 5, 7, 8): invariants of optimize_base_complex() on every
 // shared mesh and after every applied operator, determinism, the visitor's view, interrupted
 // runs, the strong guarantee, the shifted cubes, and feature edges.
+// Every candidate the optimizer counts incrementally in these tests is counted from scratch
+// too; a difference throws (and fails the test that optimized).
+#define CGAL_QUAD_MESH_STRUCTURE_CHECK_PATCH_COUNTS
 #include "qms_test_support.h"
 
 #include <CGAL/Quad_mesh_structure/Base_complex_optimization_visitor_base.h>
@@ -14,6 +17,7 @@
 
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/IO/OFF.h>
@@ -541,6 +545,64 @@ TEST(OptimizerPatchCounter, AgreesWithComputeBaseComplexDuringTrials)
     compared += trials;
   }
   EXPECT_GE(compared, 40u);
+}
+
+// The incremental count (internal/patch_count.h: only the lines through the vertices a
+// trial changed are retraced, only the patches around changed cuts flooded) equals the
+// full count during trial executions, from random starts: operators are applied now and
+// then and the layout rebuilt on the changed mesh. It is local: on meshes of many patches
+// it floods a small part of them.
+TEST(OptimizerPatchCounter, IncrementalCountAgreesAfterRandomOperators)
+{
+  std::size_t compared = 0;
+  for(const char* name : {"fertility_3357q.off", "botijo_miq_qex_1056q.obj", "aquadom_827q_bnd.obj",
+                          "halftunnel_784q_bnd.off", "gargoyle_quadriflow_4115q.obj", "dragon_qex_23157q.obj"}) {
+    SCOPED_TRACE(name);
+    Mesh m;
+    ASSERT_TRUE(qms_test::read_shared_mesh(name, m)) << name;
+    QMS::internal::Patch_counter<K::Point_3> counter;
+    QMS::internal::Incremental_patch_counter<K::Point_3> incremental;
+    std::mt19937 rng(std::uint32_t(std::strlen(name)));
+    std::size_t trials = 0, applied = 0, changed = 0, patches_seen = 0;
+    for(int epoch = 0; epoch < 4; ++epoch) {
+      QMS::internal::Patch_layout<K::Point_3> layout;
+      layout.build(m);
+      ASSERT_EQ(layout.number_of_patches(), counter(m));
+      QMS::GP_operator_finder<Mesh> finder(m);
+      std::vector<Mesh::Halfedge_index> hs(halfedges(m).begin(), halfedges(m).end());
+      for(int attempt = 0, found = 0; attempt < 300 && found < 10; ++attempt) {
+        const auto h = hs[std::uniform_int_distribution<std::size_t>(0, hs.size() - 1)(rng)];
+        const auto op = finder.find(h, QMS::Atomic_operation(std::uniform_int_distribution<int>(0, 2)(rng)));
+        if(!op) continue;
+        ++found;
+        const auto r = finder.trial(op->steps, long(op->predicted_removed_faces), true);
+        ASSERT_TRUE(bool(r)); // find() trial-executed it already
+        auto removed = [&](auto x) { return finder.removed_by_trial(x); };
+        const std::size_t full = counter(m, removed);
+        const std::size_t n = incremental(layout, m, finder.last_trial(), removed);
+        EXPECT_EQ(n, full) << "epoch " << epoch << ", operator " << found;
+        changed += incremental.last_number_of_changed_patches();
+        patches_seen += layout.number_of_patches();
+        finder.rollback();
+        ++trials;
+        if(found == 10 || attempt == 299) {
+          // A new start: apply this operator (rolled back above) for the next epoch.
+          if(bool(QMS::execute_gp_operator(m, *op))) { m.collect_garbage(); ++applied; }
+          break;
+        }
+      }
+    }
+    EXPECT_GE(trials, 20u);
+    EXPECT_GE(applied, 2u);
+    // Local where the base complex is fine (aquadom's 23 and halftunnel's 51 patches are
+    // large: a trial changes a good part of them).
+    if(patches_seen > 200 * trials)
+      EXPECT_LT(double(changed), 0.1 * double(patches_seen)) << "the incremental count is not local";
+    std::cout << name << ": " << trials << " trials, " << applied << " applied, changed patches per trial "
+              << double(changed) / double(trials) << " of " << double(patches_seen) / double(trials) << std::endl;
+    compared += trials;
+  }
+  EXPECT_GE(compared, 150u);
 }
 
 TEST(OptimizerDeterminism, ParallelTasksRunEachTaskOnceAndRethrow)

@@ -352,6 +352,8 @@ public:
   /// face): such elements stay in the mesh until `commit()` and must be skipped.
   template <class Element>
   bool removed_by_trial(Element x) const { return m_executor->removed_by_run(x); }
+  /// Internal: the change log of the pending successful trial (see `trial()`).
+  const Executor& last_trial() const { return *m_executor; }
   /// Internal: see `trial()`.
   void commit() { m_executor->commit(); }
   /// Internal: see `trial()`.

@@ -14,6 +14,7 @@
 #include <CGAL/Quad_mesh_structure/remove_q_helix.h>
 #include <CGAL/Quad_mesh_structure/tangential_smoothing.h>
 #include <CGAL/Quad_mesh_structure/internal/parallel_tasks.h>
+#include <CGAL/Quad_mesh_structure/internal/patch_count.h>
 
 #include <CGAL/Real_timer.h>
 #include <CGAL/Surface_mesh.h>
@@ -90,103 +91,6 @@ struct Base_complex_optimization_report
 };
 
 namespace internal {
-
-// The number of base-complex patches on flat index arrays reused across calls, for the many
-// candidate evaluations: the same cuts as compute_base_complex() (separatrices and boundary, no features) and the same number,
-// which does not depend on the order lines are traced or faces are flooded. `removed(x)`
-// names elements to skip besides garbage: after a trial execution the mesh still holds the
-// elements the operator disconnected, until commit.
-template <class Point>
-class Patch_counter
-{
-public:
-  typedef CGAL::Surface_mesh<Point> Mesh;
-  typedef typename Mesh::Vertex_index V;
-  typedef typename Mesh::Halfedge_index H;
-  typedef typename Mesh::Face_index F;
-
-  template <class Removed>
-  std::size_t operator()(const Mesh& m, const Removed& removed)
-  {
-    const bool garbage = m.has_garbage();
-    const std::size_t nv = m.num_vertices(), ne = m.num_edges(), nf = m.num_faces();
-    enum : char { singular = 1, border = 2 };
-    // Valences by counting the live halfedges into each vertex, in one pass over the
-    // halfedge array instead of a walk around every vertex (the mesh is manifold: a trial
-    // execution that is not fails its final checks before it is counted).
-    degree_.assign(nv, 0);
-    vflags_.assign(nv, 0);
-    const std::size_t nh = m.num_halfedges();
-    for(std::size_t i = 0; i < nh; ++i) {
-      const H h(static_cast<typename Mesh::size_type>(i));
-      if((garbage && m.is_removed(h)) || removed(h)) continue;
-      const std::size_t t = std::size_t(m.target(h));
-      if(degree_[t] < 255) ++degree_[t];
-      if(m.is_border(h)) vflags_[t] = border;
-    }
-    for(std::size_t i = 0; i < nv; ++i) {
-      if(degree_[i] == 0) continue; // isolated, removed or disconnected
-      const bool b = vflags_[i] & border;
-      if(degree_[i] != (b ? 3u : 4u)) vflags_[i] |= singular;
-    }
-    cut_.assign(ne, 0);
-    for(std::size_t i = 0; i < ne; ++i) {
-      const H h(static_cast<typename Mesh::size_type>(2 * i));
-      if(m.is_border(h) || m.is_border(m.opposite(h))) cut_[i] = 1;
-    }
-    // trace_separatrices()
-    for(std::size_t i = 0; i < nv; ++i) {
-      if(!(vflags_[i] & singular)) continue;
-      const V v(static_cast<typename Mesh::size_type>(i));
-      const H h0 = m.halfedge(v);
-      H hin = h0;
-      do {
-        H h = m.opposite(hin);
-        while(!cut_[std::size_t(h) / 2]) {
-          cut_[std::size_t(h) / 2] = 1;
-          const char w = vflags_[std::size_t(m.target(h))];
-          if(w & (singular | border)) break;
-          h = m.next(m.opposite(m.next(h))); // straight on through a regular interior vertex
-        }
-        hin = m.opposite(m.next(hin));
-      } while(hin != h0);
-    }
-    // Face components across uncut edges.
-    seen_.assign(nf, 0);
-    std::size_t patches = 0;
-    for(std::size_t i = 0; i < nf; ++i) {
-      const F f(static_cast<typename Mesh::size_type>(i));
-      if(seen_[i] || (garbage && m.is_removed(f)) || removed(f)) continue;
-      ++patches;
-      seen_[i] = 1;
-      stack_.assign(1, f);
-      while(!stack_.empty()) {
-        const F c = stack_.back();
-        stack_.pop_back();
-        const H h0 = m.halfedge(c);
-        H h = h0;
-        do {
-          if(!cut_[std::size_t(h) / 2]) {
-            const F o = m.face(m.opposite(h));
-            if(!seen_[std::size_t(o)]) { seen_[std::size_t(o)] = 1; stack_.push_back(o); }
-          }
-          h = m.next(h);
-        } while(h != h0);
-      }
-    }
-    return patches;
-  }
-
-  std::size_t operator()(const Mesh& m)
-  {
-    return (*this)(m, [](auto) { return false; });
-  }
-
-private:
-  std::vector<char> vflags_, cut_, seen_;
-  std::vector<unsigned char> degree_;
-  std::vector<F> stack_;
-};
 
 // Sum of |pitch| x length over the minimal helices: lower when helices lose pitch or
 // shrink; orders the lossless operators tried first when the optimizer looks ahead.
@@ -300,6 +204,16 @@ public:
     // 1.41-1.48 s with them one-way (the same output), dragon 12.6 and 14.2 s instead of 17.2
     // and 23.9 s, ending at 1738, 1706, 1932 patches (seeds 0-2) instead of 1697, 1656, 1767.
     bool bidirectional = true;
+    // Candidates are counted incrementally (internal/patch_count.h): only the separatrix
+    // lines through the vertices a trial changed and the patches around changed cuts are
+    // traced and flooded again. `check_patch_counts` also counts each from scratch and
+    // throws std::logic_error if they differ (for tests).
+    bool incremental_patch_count = true;
+#ifdef CGAL_QUAD_MESH_STRUCTURE_CHECK_PATCH_COUNTS
+    bool check_patch_counts = true;
+#else
+    bool check_patch_counts = false;
+#endif
     // Threads for the helix searches and the first evaluations of a round (the same result
     // with any number).
     std::size_t threads = 1;
@@ -416,15 +330,17 @@ public:
   {
     CGAL::Real_timer timer;
     timer.start();
-    const bool ok = evaluate_on(m, patches, e, keep_child, finder, patch_counter_);
+    const bool ok = evaluate_on(m, patches, e, keep_child, finder, patch_counter_, nullptr, incremental_counter_);
     ++report_.candidates_evaluated;
     timer.stop();
     report_.seconds_evaluation += timer.time();
     return ok;
   }
-  // evaluate() with `counter`, touching nothing else (see corrections()).
+  // evaluate() with `counter`, touching nothing else (see corrections()); counts
+  // incrementally with `incremental` if `layout` (of `m` before the trial) is given.
   bool evaluate_on(Mesh& m, std::size_t patches, Evaluated& e, bool keep_child, GP_operator_finder<Mesh>& finder,
-                   Patch_counter<Point>& counter) const
+                   Patch_counter<Point>& counter, const Patch_layout<Point>* layout,
+                   Incremental_patch_counter<Point>& incremental) const
   {
     GP_execution_result r;
     std::size_t patches_after = 0;
@@ -438,7 +354,7 @@ public:
       r = finder.trial(e.op.steps, long(e.op.predicted_removed_faces), true);
       if(r) {
         Rollback_guard guard{finder};
-        patches_after = counter(m, [&](auto x) { return finder.removed_by_trial(x); });
+        patches_after = count_trial(m, finder, counter, layout, incremental);
       }
     }
     if(r) {
@@ -455,6 +371,23 @@ public:
       }
     }
     return bool(r);
+  }
+
+  // The patches of `m` after `finder`'s pending successful trial.
+  std::size_t count_trial(const Mesh& m, const GP_operator_finder<Mesh>& finder, Patch_counter<Point>& counter,
+                          const Patch_layout<Point>* layout, Incremental_patch_counter<Point>& incremental) const
+  {
+    auto removed = [&](auto x) { return finder.removed_by_trial(x); };
+    if(!layout)
+      return counter(m, removed);
+    const std::size_t n = incremental(*layout, m, finder.last_trial(), removed);
+    if(settings_.check_patch_counts) {
+      const std::size_t full = counter(m, removed);
+      if(full != n)
+        throw std::logic_error("incremental patch count " + std::to_string(n) + " differs from the full count " +
+                               std::to_string(full));
+    }
+    return n;
   }
 
   // Evaluates the corrections of the helices of `m` (in order of decreasing winding number).
@@ -667,6 +600,20 @@ public:
     visitor_.on_helices_detected(detection);
     const std::vector<char> protected_loops = loop_protection(m, detection);
     match_helices(m, helices);
+    // The round's base complex, read by every lane's incremental counts (no operator
+    // changes `m` within the lazy selection).
+    const Patch_layout<Point>* layout = nullptr;
+    if(settings_.incremental_patch_count) {
+      CGAL::Real_timer layout_timer;
+      layout_timer.start();
+      layout_.build(m);
+      layout = &layout_;
+      layout_timer.stop();
+      report_.seconds_evaluation += layout_timer.time();
+      if(settings_.check_patch_counts && layout_.number_of_patches() != patches)
+        throw std::logic_error("patch layout of the round has " + std::to_string(layout_.number_of_patches()) +
+                               " patches, not " + std::to_string(patches));
+    }
 
     std::unique_ptr<GP_operator_finder<Mesh> > finder; // built on first use
     auto the_finder = [&]() -> GP_operator_finder<Mesh>& {
@@ -691,6 +638,9 @@ public:
     };
     auto lane_counter = [&](std::size_t lane) -> Patch_counter<Point>& {
       return lane == 0 ? patch_counter_ : lanes_[lane - 1].counter;
+    };
+    auto lane_incremental = [&](std::size_t lane) -> Incremental_patch_counter<Point>& {
+      return lane == 0 ? incremental_counter_ : lanes_[lane - 1].incremental;
     };
     // The lanes for `tasks` tasks: the helper lanes get their copies once per round (no
     // operator changes `m` within a round, and every trial on it is rolled back).
@@ -808,7 +758,8 @@ public:
                 lane_mesh(lane).number_of_faces() >= settings_.minimum_faces + p.e.op.predicted_removed_faces;
       if(p.alive) {
         ++evaluations;
-        p.alive = evaluate_on(lane_mesh(lane), patches, p.e, false, lane_finder(lane), lane_counter(lane));
+        p.alive = evaluate_on(lane_mesh(lane), patches, p.e, false, lane_finder(lane), lane_counter(lane), layout,
+                              lane_incremental(lane));
       }
     };
     // Refreshes the entries `todo` (ascending) in parallel; lists those still alive in `evaluated`.
@@ -1146,6 +1097,7 @@ private:
     std::unique_ptr<Mesh> mesh;
     std::unique_ptr<GP_operator_finder<Mesh> > finder;
     Patch_counter<Point> counter;
+    Incremental_patch_counter<Point> incremental;
   };
   std::vector<Lane> lanes_;
   std::vector<Pooled> pool_;
@@ -1157,6 +1109,8 @@ private:
   unsigned match_epoch_ = 0;
   bool whole_mesh_changed_ = false;
   Patch_counter<Point> patch_counter_;
+  Patch_layout<Point> layout_;                       // of the round's mesh (pooled_round())
+  Incremental_patch_counter<Point> incremental_counter_;
 };
 
 } // namespace internal

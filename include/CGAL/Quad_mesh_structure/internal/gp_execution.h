@@ -131,6 +131,25 @@ public:
   template <class Element>
   bool removed_by_run(Element x) const { return dead(x); }
 
+  /// The change log of the last successful run, valid until `commit()` or `rollback()`:
+  /// the halfedges whose next, target or face changed (with their original target and
+  /// face), the faces given another halfedge, and the edges and faces disconnected. What an
+  /// incremental patch count needs to know what the run can have changed.
+  const std::vector<halfedge_descriptor>& touched_halfedges() const { return m_saved_h; }
+  const std::vector<face_descriptor>& touched_faces() const { return m_saved_f; }
+  const std::vector<halfedge_descriptor>& disconnected_edges() const { return m_dead_edges; }
+  const std::vector<face_descriptor>& disconnected_faces() const { return m_dead_faces; }
+  vertex_descriptor original_target(halfedge_descriptor h) const
+  {
+    const std::size_t i = m_c.hi(h);
+    return m_h_saved[i] == m_e ? m_h_data[i].target : target(h, *m_c.g);
+  }
+  face_descriptor original_face(halfedge_descriptor h) const
+  {
+    const std::size_t i = m_c.hi(h);
+    return m_h_saved[i] == m_e ? m_h_data[i].face : face(h, *m_c.g);
+  }
+
   /// Glued edge pairs (kept, removed) of the last run, for updating edge property maps.
   const std::vector<std::pair<halfedge_descriptor, halfedge_descriptor> >& glued_edges() const { return m_glued; }
 
