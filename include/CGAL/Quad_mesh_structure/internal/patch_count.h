@@ -9,7 +9,9 @@
 #include <CGAL/Surface_mesh.h>
 #include <cstddef>
 #include <cstdint>
+#include <algorithm>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -148,7 +150,9 @@ public:
       if(m.is_border(e)) cut[std::size_t(e)] = 1;
     line_start.clear();
     line_end.clear();
-    std::vector<std::uint32_t> line_count;
+    line_begin.assign(1, 0);
+    line_h.clear();
+    position.assign(ne, 0);
     for(V v : m.vertices()) {
       if(!(vflags[std::size_t(v)] & singular)) continue;
       for(H hin : halfedges_around_target(m.halfedge(v), m)) {
@@ -156,46 +160,35 @@ public:
         if(cut[std::size_t(h) / 2]) continue;
         const std::uint32_t l = std::uint32_t(line_start.size());
         line_start.push_back(h);
-        std::uint32_t n = 0;
         H last = h;
         while(!cut[std::size_t(h) / 2]) {
           cut[std::size_t(h) / 2] = 1;
           line_of[std::size_t(h) / 2] = l;
-          ++n;
+          position[std::size_t(h) / 2] = std::uint32_t(line_h.size()) - line_begin[l];
+          line_h.push_back(h);
           last = h;
           if(vflags[std::size_t(m.target(h))] & (singular | border)) break;
           h = m.next(m.opposite(m.next(h))); // straight on through a regular interior vertex
         }
         // A line ending at a singular vertex is also traced from there: remember that side.
         line_end.push_back((vflags[std::size_t(m.target(last))] & singular) ? m.opposite(last) : Mesh::null_halfedge());
-        line_count.push_back(n);
+        line_begin.push_back(std::uint32_t(line_h.size()));
       }
     }
-    const std::size_t nl = line_start.size();
-    // Lines -> edges and vertices -> lines (each interior cut edge names its line at both ends).
-    line_begin.assign(nl + 1, 0);
-    for(std::size_t l = 0; l < nl; ++l) line_begin[l + 1] = line_begin[l] + line_count[l];
-    line_edges.resize(line_begin[nl]);
+    // Vertices -> (line, position) of their cut interior edges, at both ends of each.
     vline_begin.assign(nv + 1, 0);
-    for(std::size_t e = 0; e < ne; ++e)
-      if(line_of[e] != none) {
-        const H h(static_cast<typename Mesh::size_type>(2 * e));
-        ++vline_begin[std::size_t(m.target(h)) + 1];
-        ++vline_begin[std::size_t(m.source(h)) + 1];
-      }
+    for(H h : line_h) {
+      ++vline_begin[std::size_t(m.target(h)) + 1];
+      ++vline_begin[std::size_t(m.source(h)) + 1];
+    }
     for(std::size_t i = 0; i < nv; ++i) vline_begin[i + 1] += vline_begin[i];
     vlines.resize(vline_begin[nv]);
-    {
-      std::vector<std::uint32_t> lfill(line_begin.begin(), line_begin.end() - 1);
-      std::vector<std::uint32_t> vfill(vline_begin.begin(), vline_begin.end() - 1);
-      for(std::size_t e = 0; e < ne; ++e) {
-        const std::uint32_t l = line_of[e];
-        if(l == none) continue;
-        line_edges[lfill[l]++] = std::uint32_t(e);
-        const H h(static_cast<typename Mesh::size_type>(2 * e));
-        vlines[vfill[std::size_t(m.target(h))]++] = l;
-        vlines[vfill[std::size_t(m.source(h))]++] = l;
-      }
+    std::vector<std::uint32_t> vfill(vline_begin.begin(), vline_begin.end() - 1);
+    for(H h : line_h) {
+      const std::size_t e = std::size_t(h) / 2;
+      const std::pair<std::uint32_t, std::uint32_t> x(line_of[e], position[e]);
+      vlines[vfill[std::size_t(m.target(h))]++] = x;
+      vlines[vfill[std::size_t(m.source(h))]++] = x;
     }
     // Patches: face components across uncut edges, and the faces of each.
     patch_of.assign(nf, none);
@@ -233,8 +226,11 @@ public:
   std::vector<char> cut;                   // per edge
   std::vector<std::uint32_t> line_of;      // per edge: its line, `none` if uncut or on the boundary
   std::vector<H> line_start, line_end;     // per line: out of its first singular end; out of the other, if singular
-  std::vector<std::uint32_t> line_begin, line_edges;   // line -> its edges
-  std::vector<std::uint32_t> vline_begin, vlines;      // vertex -> the lines of its edges (repeats)
+  std::vector<std::uint32_t> line_begin;   // line l's halfedges are line_h[line_begin[l] .. line_begin[l + 1])
+  std::vector<H> line_h;                   // in tracing order, pointing away from line_start's source
+  std::vector<std::uint32_t> position;     // per cut interior edge: its index along its line
+  std::vector<std::uint32_t> vline_begin;  // vertex -> (line, position) of its cut interior edges
+  std::vector<std::pair<std::uint32_t, std::uint32_t> > vlines;
   std::vector<std::uint32_t> patch_of;                 // per face
   std::vector<std::uint32_t> patch_begin, patch_faces; // patch -> its faces
   std::size_t patches = 0;
@@ -286,12 +282,18 @@ public:
     for(H h : trial.disconnected_edges()) add_edge_ends(h);
     for(V v : changed_vertices_)
       vflags_new_[std::size_t(v)] = removed(v) ? 0 : flags_after(m, v, removed);
-    // Lines through those vertices.
+    // Lines through those vertices, with the first and last of their edges at one. Before
+    // the first (and after the last, if the line ends at a singular vertex) a line keeps
+    // its edges: the vertices there kept their fans, so tracing from the unchanged end
+    // goes the same way. Only its middle is traced again.
     for(V v : changed_vertices_)
       for(std::uint32_t k = L.vline_begin[std::size_t(v)]; k < L.vline_begin[std::size_t(v) + 1]; ++k) {
-        const std::uint32_t l = L.vlines[k];
-        if(lstamp_[l] != ep_) { lstamp_[l] = ep_; lines_.push_back(l); }
+        const std::uint32_t l = L.vlines[k].first, pos = L.vlines[k].second;
+        if(lstamp_[l] != ep_) { lstamp_[l] = ep_; lines_.push_back(l); lo_[l] = pos; hi_[l] = pos; }
+        else { lo_[l] = (std::min)(lo_[l], pos); hi_[l] = (std::max)(hi_[l], pos); }
       }
+    for(std::uint32_t l : lines_)
+      if(L.line_end[l] == Mesh::null_halfedge()) hi_[l] = L.line_begin[l + 1] - L.line_begin[l]; // no kept end
     // Edges the trial touched: cut after the trial if on the boundary (lines are added below).
     auto touch_edge = [&](H h) {
       const std::size_t e = std::size_t(h) / 2;
@@ -305,13 +307,16 @@ public:
     const std::size_t touched_edges = changed_edges_.size();
     auto cut_after = [&](std::size_t e) -> bool {
       if(estamp_[e] == ep_) return ecut_[e];
-      return L.cut[e] && (L.line_of[e] == none || lstamp_[L.line_of[e]] != ep_);
+      if(!L.cut[e]) return false;
+      const std::uint32_t l = L.line_of[e];
+      if(l == none || lstamp_[l] != ep_) return true;
+      return L.position[e] < lo_[l] || L.position[e] > hi_[l];
     };
     auto flags_of = [&](V v) -> unsigned char {
       return vstamp_[std::size_t(v)] == ep_ ? vflags_new_[std::size_t(v)] : L.vflags[std::size_t(v)];
     };
     // Retrace: from the changed vertices that are singular after the trial (every direction),
-    // and from the unchanged singular ends of the changed lines (that line's direction).
+    // and from the kept ends of the changed lines on.
     auto trace = [&](H h) {
       while(!cut_after(std::size_t(h) / 2)) {
         const std::size_t e = std::size_t(h) / 2;
@@ -322,6 +327,7 @@ public:
         h = m.next(m.opposite(m.next(h)));
       }
     };
+    auto straight = [&](H h) { return m.next(m.opposite(m.next(h))); };
     for(V v : changed_vertices_) {
       if(!(flags_of(v) & Layout::singular)) continue;
       const H h0 = m.halfedge(v);
@@ -332,17 +338,25 @@ public:
         hin = m.opposite(m.next(hin));
       } while(hin != h0 && ++guard < 4096);
     }
-    for(std::uint32_t l : lines_)
-      for(H h : {L.line_start[l], L.line_end[l]})
-        // An unchanged end keeps its halfedges (a touched or disconnected edge's ends changed).
-        if(h != Mesh::null_halfedge() && vstamp_[std::size_t(trial.original_target(m.opposite(h)))] != ep_) trace(h);
-    // Edges whose cut changed: those the trial touched, the lines' edges now uncut and the
-    // traced edges uncut before.
-    for(std::uint32_t l : lines_)
-      for(std::uint32_t k = L.line_begin[l]; k < L.line_begin[l + 1]; ++k) {
-        const std::size_t e = L.line_edges[k];
+    // An unchanged end keeps its halfedges (a touched or disconnected edge's ends changed).
+    auto unchanged_source = [&](H h) { return vstamp_[std::size_t(trial.original_target(m.opposite(h)))] != ep_; };
+    for(std::uint32_t l : lines_) {
+      const std::uint32_t b = L.line_begin[l], n = L.line_begin[l + 1] - b;
+      if(lo_[l] > 0) trace(straight(L.line_h[b + lo_[l] - 1])); // on from the kept first part
+      else if(unchanged_source(L.line_start[l])) trace(L.line_start[l]);
+      if(L.line_end[l] == Mesh::null_halfedge()) continue;
+      if(hi_[l] + 1 < n) trace(straight(m.opposite(L.line_h[b + hi_[l] + 1]))); // back from the kept last part
+      else if(unchanged_source(L.line_end[l])) trace(L.line_end[l]);
+    }
+    // Edges whose cut changed: those the trial touched, the lines' middle edges now uncut
+    // and the traced edges uncut before.
+    for(std::uint32_t l : lines_) {
+      const std::uint32_t b = L.line_begin[l], n = L.line_begin[l + 1] - b;
+      for(std::uint32_t k = lo_[l]; k <= hi_[l] && k < n; ++k) {
+        const std::size_t e = std::size_t(L.line_h[b + k]) / 2;
         if(!cut_after(e)) changed_edges_.push_back(e);
       }
+    }
     for(std::size_t e : traced_)
       if(!L.cut[e]) changed_edges_.push_back(e);
     // Changed patches: those of the faces on either side of a changed edge (before and
@@ -392,12 +406,19 @@ public:
     }
     last_changed_patches_ = patches_.size();
     last_changed_lines_ = lines_.size();
+    last_line_edges_ = 0;
+    for(std::uint32_t l : lines_)
+      last_line_edges_ += (std::min)(hi_[l] + 1, L.line_begin[l + 1] - L.line_begin[l]) - lo_[l];
+    last_traced_edges_ = traced_.size();
     return L.patches - patches_.size() + components;
   }
 
   // Figures of the last count, for tests and benchmarks.
   std::size_t last_number_of_changed_patches() const { return last_changed_patches_; }
   std::size_t last_number_of_changed_lines() const { return last_changed_lines_; }
+  // edges of the changed lines between their kept ends
+  std::size_t last_number_of_changed_line_edges() const { return last_line_edges_; }
+  std::size_t last_number_of_traced_edges() const { return last_traced_edges_; }
 
 private:
   template <class Removed>
@@ -422,7 +443,7 @@ private:
     if(vstamp_.size() < nv) { vstamp_.resize(nv, 0); vflags_new_.resize(nv, 0); }
     if(estamp_.size() < ne) { estamp_.resize(ne, 0); ecut_.resize(ne, 0); }
     if(fstamp_.size() < nf) fstamp_.resize(nf, 0);
-    if(lstamp_.size() < nl) lstamp_.resize(nl, 0);
+    if(lstamp_.size() < nl) { lstamp_.resize(nl, 0); lo_.resize(nl, 0); hi_.resize(nl, 0); }
     if(pstamp_.size() < np) pstamp_.resize(np, 0);
     if(++ep_ == 0) { // wrapped around: clear once every 2^32 counts
       for(auto* a : {&vstamp_, &estamp_, &fstamp_, &lstamp_, &pstamp_}) std::fill(a->begin(), a->end(), 0u);
@@ -433,13 +454,14 @@ private:
 
   std::uint32_t ep_ = 0;
   std::vector<std::uint32_t> vstamp_, estamp_, fstamp_, lstamp_, pstamp_;
+  std::vector<std::uint32_t> lo_, hi_; // per changed line: its first and last edge at a changed vertex
   std::vector<unsigned char> vflags_new_;
   std::vector<char> ecut_;
   std::vector<V> changed_vertices_;
   std::vector<std::uint32_t> lines_, patches_;
   std::vector<std::size_t> changed_edges_, traced_;
   std::vector<F> stack_;
-  std::size_t last_changed_patches_ = 0, last_changed_lines_ = 0;
+  std::size_t last_changed_patches_ = 0, last_changed_lines_ = 0, last_line_edges_ = 0, last_traced_edges_ = 0;
 };
 
 } // namespace internal
