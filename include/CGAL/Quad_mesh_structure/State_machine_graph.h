@@ -203,12 +203,7 @@ public:
   explicit State_machine_graph(const FaceGraph& g)
     : m_g(&g), m_hidx(CGAL::get_initialized_halfedge_index_map(g))
   {
-    std::size_t n = 0;
-    for(halfedge_descriptor h : halfedges(g))
-      n = (std::max)(n, std::size_t(get(m_hidx, h)) + 1);
-    m_halfedges.assign(n, Face_graph_traits::null_halfedge());
-    for(halfedge_descriptor h : halfedges(g))
-      m_halfedges[get(m_hidx, h)] = h;
+    const std::size_t n = build_index_table();
     m_continuation.assign(3 * n, no_continuation);
     for(halfedge_descriptor h : halfedges(g)) {
       if(is_border(h, g) || is_border(opposite(h, g), g))
@@ -224,6 +219,19 @@ public:
       if(m_continuation[k] != no_continuation)
         m_predecessor[3 * std::size_t(m_continuation[k]) + k % 3] = std::uint32_t(k / 3);
   }
+
+  /// \cond SKIP_IN_MANUAL
+  struct Without_transitions {};
+  /// Internal: the index table only, and no edge: for contexts that execute GP-operators
+  /// but never search (the transitions were most of their construction time).
+  State_machine_graph(const FaceGraph& g, Without_transitions)
+    : m_g(&g), m_hidx(CGAL::get_initialized_halfedge_index_map(g))
+  {
+    const std::size_t n = build_index_table();
+    m_continuation.assign(3 * n, no_continuation);
+    m_predecessor.assign(3 * n, no_continuation);
+  }
+  /// \endcond
 
   /// The quad mesh of the graph.
   const FaceGraph& face_graph() const { return *m_g; }
@@ -326,6 +334,18 @@ public:
   }
 
 private:
+  // The table from halfedge indices to halfedges; returns the size of the index space.
+  std::size_t build_index_table()
+  {
+    std::size_t n = 0;
+    for(halfedge_descriptor h : halfedges(*m_g))
+      n = (std::max)(n, std::size_t(get(m_hidx, h)) + 1);
+    m_halfedges.assign(n, Face_graph_traits::null_halfedge());
+    for(halfedge_descriptor h : halfedges(*m_g))
+      m_halfedges[get(m_hidx, h)] = h;
+    return n;
+  }
+
   static constexpr std::uint32_t no_continuation = (std::numeric_limits<std::uint32_t>::max)();
   const FaceGraph* m_g;
   Halfedge_index_map m_hidx;

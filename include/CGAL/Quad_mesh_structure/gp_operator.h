@@ -551,7 +551,7 @@ GP_execution_result execute_gp_operator(FaceGraph& g, const GP_operator<FaceGrap
   internal::Gp_context<FaceGraph, VPM> context(
     g, CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                           get_property_map(CGAL::vertex_point, g)),
-    np);
+    np, false);
   internal::Gp_executor<FaceGraph, VPM> executor(context);
   const internal::Gp_walk_result w = executor.run(op.steps, long(op.predicted_removed_faces), true);
   GP_execution_result r;
@@ -581,7 +581,7 @@ template <class FaceGraph>
 GP_execution_result execute_steps_unchecked(FaceGraph& g, const std::vector<GP_operator_step<FaceGraph> >& steps)
 {
   typedef typename boost::property_map<FaceGraph, CGAL::vertex_point_t>::type VPM;
-  internal::Gp_context<FaceGraph, VPM> context(g, get_property_map(CGAL::vertex_point, g), parameters::default_values());
+  internal::Gp_context<FaceGraph, VPM> context(g, get_property_map(CGAL::vertex_point, g), parameters::default_values(), false);
   internal::Gp_executor<FaceGraph, VPM> executor(context);
   const internal::Gp_walk_result w = executor.run(steps, -1, false);
   GP_execution_result r;

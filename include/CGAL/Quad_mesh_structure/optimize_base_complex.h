@@ -353,7 +353,7 @@ public:
     } else {
       r = finder.trial(e.op.steps, long(e.op.predicted_removed_faces), true);
       if(r) {
-        Rollback_guard guard{finder};
+        Rollback_guard<> guard{finder};
         patches_after = count_trial(m, finder, counter, layout, incremental);
       }
     }
@@ -373,8 +373,10 @@ public:
     return bool(r);
   }
 
-  // The patches of `m` after `finder`'s pending successful trial.
-  std::size_t count_trial(const Mesh& m, const GP_operator_finder<Mesh>& finder, Patch_counter<Point>& counter,
+  // The patches of `m` after `finder`'s pending successful trial (a GP_operator_finder or a
+  // Trial_executor).
+  template <class Finder>
+  std::size_t count_trial(const Mesh& m, const Finder& finder, Patch_counter<Point>& counter,
                           const Patch_layout<Point>* layout, Incremental_patch_counter<Point>& incremental) const
   {
     auto removed = [&](auto x) { return finder.removed_by_trial(x); };
@@ -465,9 +467,10 @@ public:
   };
   struct Helix_record
   {
-    std::vector<Halfedge_index> halfedges; // the helix's dual halfedges, remapped on garbage collection
+    // The helix's dual halfedges as halfedge uids (uid_of_): garbage collections renumber
+    // the halfedges, not the uids, so records need no remapping.
+    std::vector<std::uint32_t> uids;
     bool alive = true;       // a helix of the latest detection
-    bool intact = true;      // no halfedge removed since that detection (it may match exactly)
     bool searched = false;   // its corrections are in the pool
     bool changed = false;    // it continues a helix of the previous detection
     bool deepened = false;   // searched again with all columns (see pooled_round())
@@ -477,31 +480,47 @@ public:
     std::size_t current = 0; // its index in this round's helices
   };
 
-  // An order-independent hash of a helix's set of dual halfedges (splitmix64 of each index,
+  // An order-independent hash of a helix's set of dual halfedge uids (splitmix64 of each,
   // summed): matching by sorted copies of the sets was 7 % of dragon's time.
-  static std::uint64_t helix_hash(const std::vector<Halfedge_index>& hs)
+  static std::uint64_t helix_hash(const std::vector<std::uint32_t>& hs)
   {
     std::uint64_t sum = std::uint64_t(hs.size()) * 0x9e3779b97f4a7c15ull;
-    for(auto h : hs) {
-      std::uint64_t x = std::uint64_t(std::size_t(h)) + 0x9e3779b97f4a7c15ull;
+    for(std::uint32_t h : hs) {
+      std::uint64_t x = std::uint64_t(h) + 0x9e3779b97f4a7c15ull;
       x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
       x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
       sum += x ^ (x >> 31);
     }
     return sum;
   }
-  // Whether `a` and `b` (no repeats) hold the same halfedges.
-  bool same_halfedges(const std::vector<Halfedge_index>& a, const std::vector<Halfedge_index>& b)
+  // Whether `a` and `b` (no repeats) hold the same uids.
+  bool same_uids(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b)
   {
     if(a.size() != b.size()) return false;
     if(++match_epoch_ == 0) { std::fill(match_stamp_.begin(), match_stamp_.end(), 0u); match_epoch_ = 1; }
-    for(auto h : a) {
-      if(std::size_t(h) >= match_stamp_.size()) match_stamp_.resize(std::size_t(h) + 1, 0u);
-      match_stamp_[std::size_t(h)] = match_epoch_;
+    for(std::uint32_t h : a) {
+      if(h >= match_stamp_.size()) match_stamp_.resize(std::size_t(h) + 1, 0u);
+      match_stamp_[h] = match_epoch_;
     }
-    for(auto h : b)
-      if(std::size_t(h) >= match_stamp_.size() || match_stamp_[std::size_t(h)] != match_epoch_) return false;
+    for(std::uint32_t h : b)
+      if(h >= match_stamp_.size() || match_stamp_[h] != match_epoch_) return false;
     return true;
+  }
+  // Halfedge uids: the halfedge indices of the mesh when the records were started, carried
+  // through every garbage collection (collect_garbage()); a removed halfedge's uid is dead.
+  void ensure_uids(const Mesh& m)
+  {
+    if(uids_valid_) return;
+    uid_of_.resize(m.num_halfedges());
+    for(std::size_t i = 0; i < uid_of_.size(); ++i) uid_of_[i] = std::uint32_t(i);
+    uid_dead_.assign(uid_of_.size(), 0);
+    uids_valid_ = true;
+  }
+  bool has_dead_uid(const std::vector<std::uint32_t>& uids) const
+  {
+    for(std::uint32_t u : uids)
+      if(uid_dead_[u]) return true;
+    return false;
   }
 
   // Whether `op` shifts a halfedge flagged in `loops` or listed in `sorted_extra` (what the
@@ -524,21 +543,28 @@ public:
   // successor in helix order) and is searched with fewer columns. A new one gets a new record.
   void match_helices(const Mesh& m, const std::vector<Helix>& helices)
   {
+    ensure_uids(m);
     std::unordered_map<std::uint64_t, std::vector<std::size_t> > known; // hash -> records, ascending
     std::vector<std::size_t> previous;
     for(std::size_t r = 0; r < records_.size(); ++r)
       if(records_[r].alive) {
         previous.push_back(r);
-        if(records_[r].intact) known[helix_hash(records_[r].halfedges)].push_back(r);
+        // A record that lost a halfedge since its detection cannot match exactly.
+        if(!has_dead_uid(records_[r].uids)) known[helix_hash(records_[r].uids)].push_back(r);
         records_[r].alive = false;
       }
+    std::vector<std::vector<std::uint32_t> > helix_uids(helices.size());
+    for(std::size_t i = 0; i < helices.size(); ++i) {
+      helix_uids[i].reserve(helices[i].dual_halfedges.size());
+      for(auto h : helices[i].dual_halfedges) helix_uids[i].push_back(uid_of_[std::size_t(h)]);
+    }
     std::vector<std::size_t> unmatched;
     for(std::size_t i = 0; i < helices.size(); ++i) {
       std::size_t match = (std::numeric_limits<std::size_t>::max)();
-      auto it = known.find(helix_hash(helices[i].dual_halfedges));
+      auto it = known.find(helix_hash(helix_uids[i]));
       if(it != known.end())
         for(std::size_t r : it->second)
-          if(same_halfedges(records_[r].halfedges, helices[i].dual_halfedges)) { match = r; break; }
+          if(same_uids(records_[r].uids, helix_uids[i])) { match = r; break; }
       if(match != (std::numeric_limits<std::size_t>::max)()) {
         records_[match].alive = true;
         records_[match].current = i;
@@ -547,31 +573,34 @@ public:
     std::map<std::size_t, std::size_t> heir; // previous record -> the record taking its entries
     if(!unmatched.empty()) {
       const std::uint32_t none = (std::numeric_limits<std::uint32_t>::max)();
-      std::vector<std::uint32_t> owner(m.num_halfedges(), none);
+      std::vector<std::uint32_t> owner(uid_dead_.size(), none); // by uid: the first previous record
       for(std::size_t r : previous)
         if(!records_[r].alive)
-          for(auto h : records_[r].halfedges)
-            if(owner[std::size_t(h)] == none) owner[std::size_t(h)] = std::uint32_t(r);
+          for(std::uint32_t u : records_[r].uids)
+            if(!uid_dead_[u] && owner[u] == none) owner[u] = std::uint32_t(r);
+      // Votes in flat counters (a std::map per helix was most of this function's time).
+      votes_.resize(records_.size(), 0);
+      std::vector<std::uint32_t> voted;
       for(std::size_t i : unmatched) {
-        std::map<std::uint32_t, std::size_t> votes;
-        for(auto h : helices[i].dual_halfedges)
-          if(owner[std::size_t(h)] != none) ++votes[owner[std::size_t(h)]];
+        voted.clear();
+        for(std::uint32_t u : helix_uids[i])
+          if(owner[u] != none && votes_[owner[u]]++ == 0) voted.push_back(owner[u]);
         Helix_record rec;
         std::size_t most = 0, predecessor = 0;
-        for(const auto& v : votes)
-          if(v.second > most) { most = v.second; predecessor = v.first; }
+        for(std::uint32_t r : voted) // the most votes, the lowest record among ties
+          if(votes_[r] > most || (votes_[r] == most && r < predecessor)) { most = votes_[r]; predecessor = r; }
+        for(std::uint32_t r : voted) votes_[r] = 0;
         if(most > 0) {
           rec.changed = true;
           heir.emplace(predecessor, records_.size()); // no-op if an earlier successor took them
         }
-        rec.halfedges = helices[i].dual_halfedges;
+        rec.uids = std::move(helix_uids[i]);
         rec.current = i;
         records_.push_back(std::move(rec));
       }
     }
     for(auto& rec : records_)
-      if(!rec.alive) std::vector<Halfedge_index>().swap(rec.halfedges); // stale numbering
-      else rec.intact = true;
+      if(!rec.alive) std::vector<std::uint32_t>().swap(rec.uids);
     std::vector<Pooled> kept;
     for(auto& p : pool_) {
       if(p.alive && !records_[p.helix].alive) {
@@ -625,8 +654,9 @@ public:
     };
     // Lane 0 is this thread, on `m`; the others work on copies of `m` (see Lane).
     auto lane_mesh = [&](std::size_t lane) -> Mesh& { return lane == 0 ? m : *lanes_[lane - 1].mesh; };
-    // A helper lane builds its finder on its first task, in its own thread (only the copy of
-    // the mesh must be made before the lanes start: lane 0's trials modify `m`).
+    // Every lane builds its finder on its first task, in its own thread, so the lanes build
+    // theirs at the same time (only the copies of the mesh must be made before the lanes
+    // start: lane 0's trials modify `m`).
     auto lane_finder = [&](std::size_t lane) -> GP_operator_finder<Mesh>& {
       if(lane == 0) return the_finder();
       Lane& l = lanes_[lane - 1];
@@ -647,7 +677,6 @@ public:
     lanes_.clear();
     auto prepare_lanes = [&](std::size_t tasks) -> std::size_t {
       const std::size_t wanted = (std::min)(settings_.threads, tasks);
-      the_finder();
       while(lanes_.size() + 1 < wanted) {
         Lane lane;
         lane.mesh.reset(new Mesh(m));
@@ -913,7 +942,7 @@ public:
     std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
       return pool_[a].e.score > pool_[b].e.score;
     });
-    std::unique_ptr<GP_operator_finder<Mesh> > finder;
+    std::unique_ptr<Trial_executor> finder;
     for(std::size_t i : order) {
       if(operations >= max_ops) break;
       if(!pool_[i].alive) continue; // lost an edge to an operator of this round
@@ -922,13 +951,13 @@ public:
       if(is_blocked(m, c.op, blocked_)) continue;
       CGAL::Real_timer timer;
       timer.start();
-      if(!finder) finder.reset(new GP_operator_finder<Mesh>(m, gp_parameters(m)));
+      if(!finder) finder.reset(new Trial_executor(m, gp_parameters(m)));
       const GP_execution_result r = finder->trial(c.op.steps, long(c.op.predicted_removed_faces), true);
       ++report_.candidates_evaluated;
       std::size_t after = 0;
       if(r) {
-        Rollback_guard guard{*finder};
-        after = patch_counter_(m, [&](auto x) { return finder->removed_by_trial(x); });
+        Rollback_guard<Trial_executor> guard{*finder};
+        after = count_trial(m, *finder, patch_counter_, nullptr, incremental_counter_);
       }
       timer.stop();
       report_.seconds_evaluation += timer.time();
@@ -940,7 +969,7 @@ public:
       if(!is_improving(c)) continue;
       block_around(m, c.op, blocked_);
       block_around(m, c.op, touched_);
-      finder.reset(); // its tables describe the mesh before the operator
+      finder.reset(); // its flags describe the mesh before the operator
       if(!execute_gp_operator(m, c.op, gp_parameters(m))) continue; // as the trial: a guard
       pool_[i].alive = false;
       patches = after;
@@ -961,13 +990,13 @@ public:
       if(p.alive)
         for(const auto& s : p.e.op.steps)
           if(m.is_removed(s.halfedge)) { p.alive = false; break; }
-    for(auto& rec : records_)
-      if(rec.alive) { // removed halfedges are dropped: the rest still tells its successors
-        const std::size_t n = rec.halfedges.size();
-        rec.halfedges.erase(std::remove_if(rec.halfedges.begin(), rec.halfedges.end(),
-                                           [&](Halfedge_index h) { return m.is_removed(h); }), rec.halfedges.end());
-        if(rec.halfedges.size() != n) rec.intact = false;
-      }
+    // Removed halfedges' uids die; the records keep them (match_helices() skips them).
+    std::vector<char> removed_h;
+    if(uids_valid_) {
+      removed_h.assign(uid_of_.size(), 0);
+      for(std::size_t i = 0; i < uid_of_.size(); ++i)
+        if(m.is_removed(Halfedge_index(typename Mesh::size_type(i)))) { removed_h[i] = 1; uid_dead_[uid_of_[i]] = 1; }
+    }
     // Inside the visitor the removal flags are already permuted: drop removed vertices first.
     for(std::size_t v = 0; v < blocked_.size(); ++v)
       if(blocked_[v] && m.is_removed(Vertex_index(typename Mesh::size_type(v)))) blocked_[v] = 0;
@@ -979,9 +1008,17 @@ public:
       for(auto& p : pool_)
         if(p.alive)
           for(auto& s : p.e.op.steps) s.halfedge = hmap[s.halfedge];
-      for(auto& rec : records_)
-        if(rec.alive)
-          for(auto& h : rec.halfedges) h = hmap[h];
+      if(uids_valid_) {
+        std::vector<std::uint32_t> uids(uid_of_.size(), 0);
+        std::size_t live = 0;
+        for(std::size_t i = 0; i < uid_of_.size(); ++i)
+          if(!removed_h[i]) {
+            uids[std::size_t(hmap[Halfedge_index(typename Mesh::size_type(i))])] = uid_of_[i];
+            ++live;
+          }
+        uids.resize(live);
+        uid_of_.swap(uids);
+      }
       for(std::size_t v = 0; v < blocked_.size(); ++v)
         if(blocked_[v])
           blocked[std::size_t(vmap[Vertex_index(typename Mesh::size_type(v))])] = 1;
@@ -1016,7 +1053,7 @@ public:
   }
 
   // Forgets the pool (the mesh was changed outside apply_pooled()).
-  void clear_pool() { pool_.clear(); records_.clear(); touched_.clear(); whole_mesh_changed_ = true; }
+  void clear_pool() { pool_.clear(); records_.clear(); touched_.clear(); whole_mesh_changed_ = true; uids_valid_ = false; }
 
   // An operator worth applying: fewer patches, and more than `face_weight` patches gained
   // per quad removed.
@@ -1079,10 +1116,39 @@ public:
 
 private:
   // Rolls a pending trial back however the scope is left.
+  template <class Finder = GP_operator_finder<Mesh> >
   struct Rollback_guard
   {
-    GP_operator_finder<Mesh>& finder;
+    Finder& finder;
     ~Rollback_guard() { finder.rollback(); }
+  };
+  // Trial executions that need no search (apply_disjoint()): a finder's flags and undo-logged
+  // executor without its graph's transitions and search records, which were most of the
+  // cost of building one after every operator applied there.
+  struct Trial_executor
+  {
+    typedef typename GP_operator_finder<Mesh>::Context Context;
+    typedef typename GP_operator_finder<Mesh>::Executor Executor;
+    Context context;
+    Executor executor;
+    template <class NamedParameters>
+    Trial_executor(Mesh& m, const NamedParameters& np)
+      : context(m, get(CGAL::vertex_point, m), np, false), executor(context) {}
+    Trial_executor(const Trial_executor&) = delete; // the executor refers to the context
+    template <class Steps>
+    GP_execution_result trial(const Steps& steps, long predicted, bool check_invariants)
+    {
+      const internal::Gp_walk_result w = executor.run(steps, predicted, check_invariants);
+      GP_execution_result r;
+      r.status = w.status;
+      r.failed_step = w.failed_step;
+      if(w.ok()) r.removed_faces = w.removed_faces;
+      return r;
+    }
+    template <class Element>
+    bool removed_by_trial(Element x) const { return executor.removed_by_run(x); }
+    const Executor& last_trial() const { return executor; }
+    void rollback() { executor.rollback(); }
   };
 
   Settings settings_;
@@ -1105,7 +1171,11 @@ private:
   std::vector<char> blocked_; // vertices near this round's applied operators
   std::vector<char> touched_; // vertices near the operators applied since the last smoothing
   std::vector<Halfedge_index> loop_list_; // the halfedges loop_protection() flagged
-  std::vector<unsigned> match_stamp_;     // same_halfedges()
+  std::vector<unsigned> match_stamp_;     // same_uids()
+  std::vector<std::uint32_t> uid_of_;     // halfedge index -> uid (ensure_uids())
+  std::vector<char> uid_dead_;            // uid -> removed
+  bool uids_valid_ = false;
+  std::vector<std::uint32_t> votes_;      // match_helices(), by record
   unsigned match_epoch_ = 0;
   bool whole_mesh_changed_ = false;
   Patch_counter<Point> patch_counter_;

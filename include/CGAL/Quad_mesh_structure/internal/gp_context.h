@@ -57,9 +57,13 @@ struct Gp_context
   std::vector<std::uint8_t> hflags;
   bool allow_singularity_merges = false;
 
+  // Without `transitions` the state-machine graph has no edges: for executions only.
   template <class NamedParameters>
-  Gp_context(FaceGraph& mesh, VertexPointMap vpm_, const NamedParameters& np)
-    : g(&mesh), vpm(vpm_), smg(mesh), vidx(CGAL::get_initialized_vertex_index_map(std::as_const(mesh))),
+  Gp_context(FaceGraph& mesh, VertexPointMap vpm_, const NamedParameters& np, bool transitions = true)
+    : g(&mesh), vpm(vpm_),
+      smg(transitions ? State_machine_graph<FaceGraph>(mesh)
+                      : State_machine_graph<FaceGraph>(mesh, typename State_machine_graph<FaceGraph>::Without_transitions())),
+      vidx(CGAL::get_initialized_vertex_index_map(std::as_const(mesh))),
       fidx(CGAL::get_initialized_face_index_map(std::as_const(mesh)))
   {
     using CGAL::parameters::choose_parameter;
