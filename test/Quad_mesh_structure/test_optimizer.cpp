@@ -605,6 +605,41 @@ TEST(OptimizerPatchCounter, IncrementalCountAgreesAfterRandomOperators)
   EXPECT_GE(compared, 150u);
 }
 
+// The smoothing projects with the vertex's old position as a hint (a tighter first search
+// radius than the tree's own hint): the result is the closest point whatever the hint, also
+// a hint off the surface and closer than it (then the search is done again without it).
+TEST(SmoothingReference, HintedProjectionsAreTheClosestPoints)
+{
+  for(const char* name : {"fertility_3357q.off", "fandisk_qex_897q.obj", "aquadom_827q_bnd.obj"}) {
+    SCOPED_TRACE(name);
+    Mesh m;
+    ASSERT_TRUE(qms_test::read_shared_mesh(name, m)) << name;
+    auto sharp = m.add_property_map<Edge_index, bool>("e:t_hint_sharp", false).first;
+    CGAL::Polygon_mesh_processing::detect_sharp_edges(m, 40., sharp);
+    const QMS::Smoothing_reference<K::Point_3> reference(m, sharp);
+    const double diag = QMS::bounding_box_diagonal(m);
+    std::vector<Mesh::Vertex_index> vs(m.vertices().begin(), m.vertices().end());
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> offset(-0.02 * diag, 0.02 * diag);
+    std::size_t identical = 0, queries = 0;
+    for(int k = 0; k < 600; ++k) {
+      const K::Point_3 a = m.point(vs[rng() % vs.size()]);
+      const K::Point_3 p(a.x() + offset(rng), a.y() + offset(rng), a.z() + offset(rng));
+      const K::Point_3 off_surface = CGAL::midpoint(p, a); // may be closer to p than the surface
+      for(const K::Point_3& hint : {a, p, off_surface}) {
+        for(bool features : {false, true}) {
+          const K::Point_3 plain = features ? reference.project_to_features(p) : reference.project_to_surface(p);
+          const K::Point_3 hinted = features ? reference.project_to_features(p, hint) : reference.project_to_surface(p, hint);
+          ASSERT_NEAR(CGAL::squared_distance(p, hinted), CGAL::squared_distance(p, plain), 1e-12 * diag * diag);
+          identical += plain == hinted;
+          ++queries;
+        }
+      }
+    }
+    EXPECT_GE(double(identical), 0.99 * double(queries)) << identical << " of " << queries << " identical";
+  }
+}
+
 TEST(OptimizerDeterminism, ParallelTasksRunEachTaskOnceAndRethrow)
 {
   for(std::size_t lanes : {std::size_t(1), std::size_t(2), std::size_t(5)}) {

@@ -68,11 +68,27 @@ public:
 
   /// The closest point to `p` on the (triangulated) reference surface.
   Point project_to_surface(const Point& p) const { return face_tree_->closest_point(p); }
+  /// The same, searched within the distance from `p` to `hint` first (a point near `p`, such
+  /// as the position a vertex is moved from): cheaper than the tree's own hint when `hint`
+  /// is close. The result is exact either way: if nothing is closer than `hint`, the search
+  /// is done again without it.
+  Point project_to_surface(const Point& p, const Point& hint) const
+  {
+    const Point q = face_tree_->closest_point(p, hint);
+    return q == hint ? face_tree_->closest_point(p) : q;
+  }
   /// The closest point to `p` on the feature and boundary edges of the reference, or on the
   /// reference surface if it has none.
   Point project_to_features(const Point& p) const
   {
     return segment_tree_ ? segment_tree_->closest_point(p) : project_to_surface(p);
+  }
+  /// The same with a hint, as for `project_to_surface()`.
+  Point project_to_features(const Point& p, const Point& hint) const
+  {
+    if(!segment_tree_) return project_to_surface(p, hint);
+    const Point q = segment_tree_->closest_point(p, hint);
+    return q == hint ? segment_tree_->closest_point(p) : q;
   }
 
 private:
@@ -175,9 +191,9 @@ void smooth_tangentially_some(PolygonMesh& pm, const Smoothing_reference<Point>&
       Point q;
       if(r == internal::Smoothing_role::surface) {
         const Vector n = CGAL::Polygon_mesh_processing::compute_vertex_normal(v, pm);
-        q = reference.project_to_surface(p + (d - (d * n) * n));
+        q = reference.project_to_surface(p + (d - (d * n) * n), p);
       } else {
-        q = reference.project_to_features(p + d);
+        q = reference.project_to_features(p + d, p);
       }
       const double before = internal::worst_incident_jacobian(v, pm);
       put(vpm, v, q);
