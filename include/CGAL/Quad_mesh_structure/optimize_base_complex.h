@@ -470,6 +470,7 @@ public:
     // The helix's dual halfedges as halfedge uids (uid_of_): garbage collections renumber
     // the halfedges, not the uids, so records need no remapping.
     std::vector<std::uint32_t> uids;
+    std::uint64_t hash = 0;  // the order-independent hash of `uids` (match_helices())
     bool alive = true;       // a helix of the latest detection
     bool searched = false;   // its corrections are in the pool
     bool changed = false;    // it continues a helix of the previous detection
@@ -482,17 +483,14 @@ public:
 
   // An order-independent hash of a helix's set of dual halfedge uids (splitmix64 of each,
   // summed): matching by sorted copies of the sets was 7 % of dragon's time.
-  static std::uint64_t helix_hash(const std::vector<std::uint32_t>& hs)
+  static std::uint64_t uid_hash(std::uint32_t h)
   {
-    std::uint64_t sum = std::uint64_t(hs.size()) * 0x9e3779b97f4a7c15ull;
-    for(std::uint32_t h : hs) {
-      std::uint64_t x = std::uint64_t(h) + 0x9e3779b97f4a7c15ull;
-      x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
-      x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
-      sum += x ^ (x >> 31);
-    }
-    return sum;
+    std::uint64_t x = std::uint64_t(h) + 0x9e3779b97f4a7c15ull;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+    return x ^ (x >> 31);
   }
+  static std::uint64_t helix_hash_seed(std::size_t n) { return std::uint64_t(n) * 0x9e3779b97f4a7c15ull; }
   // Whether `a` and `b` (no repeats) hold the same uids.
   bool same_uids(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b)
   {
@@ -515,12 +513,6 @@ public:
     for(std::size_t i = 0; i < uid_of_.size(); ++i) uid_of_[i] = std::uint32_t(i);
     uid_dead_.assign(uid_of_.size(), 0);
     uids_valid_ = true;
-  }
-  bool has_dead_uid(const std::vector<std::uint32_t>& uids) const
-  {
-    for(std::uint32_t u : uids)
-      if(uid_dead_[u]) return true;
-    return false;
   }
 
   // Whether `op` shifts a halfedge flagged in `loops` or listed in `sorted_extra` (what the
@@ -549,19 +541,27 @@ public:
     for(std::size_t r = 0; r < records_.size(); ++r)
       if(records_[r].alive) {
         previous.push_back(r);
-        // A record that lost a halfedge since its detection cannot match exactly.
-        if(!has_dead_uid(records_[r].uids)) known[helix_hash(records_[r].uids)].push_back(r);
+        // (A record that lost a halfedge since cannot match: helices hold live uids only.)
+        known[records_[r].hash].push_back(r);
         records_[r].alive = false;
       }
+    // The helices' uids and hashes, in one pass; a record keeps its hash (uids never change).
     std::vector<std::vector<std::uint32_t> > helix_uids(helices.size());
+    std::vector<std::uint64_t> helix_hashes(helices.size());
     for(std::size_t i = 0; i < helices.size(); ++i) {
       helix_uids[i].reserve(helices[i].dual_halfedges.size());
-      for(auto h : helices[i].dual_halfedges) helix_uids[i].push_back(uid_of_[std::size_t(h)]);
+      std::uint64_t sum = helix_hash_seed(helices[i].dual_halfedges.size());
+      for(auto h : helices[i].dual_halfedges) {
+        const std::uint32_t u = uid_of_[std::size_t(h)];
+        helix_uids[i].push_back(u);
+        sum += uid_hash(u);
+      }
+      helix_hashes[i] = sum;
     }
     std::vector<std::size_t> unmatched;
     for(std::size_t i = 0; i < helices.size(); ++i) {
       std::size_t match = (std::numeric_limits<std::size_t>::max)();
-      auto it = known.find(helix_hash(helix_uids[i]));
+      auto it = known.find(helix_hashes[i]);
       if(it != known.end())
         for(std::size_t r : it->second)
           if(same_uids(records_[r].uids, helix_uids[i])) { match = r; break; }
@@ -595,6 +595,7 @@ public:
           heir.emplace(predecessor, records_.size()); // no-op if an earlier successor took them
         }
         rec.uids = std::move(helix_uids[i]);
+        rec.hash = helix_hashes[i];
         rec.current = i;
         records_.push_back(std::move(rec));
       }
