@@ -241,8 +241,9 @@ public:
 // have changed, so:
 //  - the vertices whose fans changed are the ends of the touched and disconnected edges;
 //  - a line changes only if it passes through one of them (elsewhere it goes straight
-//    through the same vertices): those lines are retraced from their singular ends and
-//    from the changed singular vertices, the others keep their edges;
+//    through the same vertices), and only between its first and last edge at one: that
+//    part is traced again from the parts kept on either side, and every separatrix of a
+//    changed singular vertex is traced again; the other lines keep their edges;
 //  - a patch changes only if it holds a face the trial touched or borders an edge whose cut
 //    changed: those patches are flooded again, within themselves (a flood that leaves
 //    them takes in the patch it enters, so the count stays exact).
