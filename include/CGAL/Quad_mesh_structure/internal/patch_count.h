@@ -18,6 +18,33 @@ namespace CGAL {
 namespace Quad_mesh_structure {
 namespace internal {
 
+enum : unsigned char { patch_count_singular = 1, patch_count_border = 2 };
+
+// Vertex flags (patch_count_singular, patch_count_border) of `m` without its garbage and
+// the elements `removed(x)` names, from the valences found by counting the live halfedges
+// into each vertex: one pass over the halfedge array instead of a walk around every vertex
+// (the mesh is manifold: a trial execution that is not fails its final checks before it
+// is counted). Isolated and disconnected vertices get no flag. `degree` is scratch.
+template <class Mesh, class Removed>
+void patch_count_vertex_flags(const Mesh& m, const Removed& removed, std::vector<unsigned char>& flags,
+                              std::vector<unsigned char>& degree)
+{
+  typedef typename Mesh::Halfedge_index H;
+  const bool garbage = m.has_garbage();
+  const std::size_t nv = m.num_vertices(), nh = m.num_halfedges();
+  degree.assign(nv, 0);
+  flags.assign(nv, 0);
+  for(std::size_t i = 0; i < nh; ++i) {
+    const H h(static_cast<typename Mesh::size_type>(i));
+    if((garbage && m.is_removed(h)) || removed(h)) continue;
+    const std::size_t t = std::size_t(m.target(h));
+    if(degree[t] < 255) ++degree[t];
+    if(m.is_border(h)) flags[t] = patch_count_border;
+  }
+  for(std::size_t i = 0; i < nv; ++i)
+    if(degree[i] != 0 && degree[i] != ((flags[i] & patch_count_border) ? 3u : 4u)) flags[i] |= patch_count_singular;
+}
+
 // The number of base-complex patches on flat index arrays reused across calls: the same
 // cuts as compute_base_complex() and the same number, which does not depend on the order
 // lines are traced or faces are flooded. `removed(x)` names elements to skip besides
@@ -37,25 +64,8 @@ public:
   {
     const bool garbage = m.has_garbage();
     const std::size_t nv = m.num_vertices(), ne = m.num_edges(), nf = m.num_faces();
-    enum : char { singular = 1, border = 2 };
-    // Valences by counting the live halfedges into each vertex, in one pass over the
-    // halfedge array instead of a walk around every vertex (the mesh is manifold: a trial
-    // execution that is not fails its final checks before it is counted).
-    degree_.assign(nv, 0);
-    vflags_.assign(nv, 0);
-    const std::size_t nh = m.num_halfedges();
-    for(std::size_t i = 0; i < nh; ++i) {
-      const H h(static_cast<typename Mesh::size_type>(i));
-      if((garbage && m.is_removed(h)) || removed(h)) continue;
-      const std::size_t t = std::size_t(m.target(h));
-      if(degree_[t] < 255) ++degree_[t];
-      if(m.is_border(h)) vflags_[t] = border;
-    }
-    for(std::size_t i = 0; i < nv; ++i) {
-      if(degree_[i] == 0) continue; // isolated, removed or disconnected
-      const bool b = vflags_[i] & border;
-      if(degree_[i] != (b ? 3u : 4u)) vflags_[i] |= singular;
-    }
+    enum : unsigned char { singular = patch_count_singular, border = patch_count_border };
+    patch_count_vertex_flags(m, removed, vflags_, degree_);
     cut_.assign(ne, 0);
     for(std::size_t i = 0; i < ne; ++i) {
       const H h(static_cast<typename Mesh::size_type>(2 * i));
@@ -71,7 +81,7 @@ public:
         H h = m.opposite(hin);
         while(!cut_[std::size_t(h) / 2]) {
           cut_[std::size_t(h) / 2] = 1;
-          const char w = vflags_[std::size_t(m.target(h))];
+          const unsigned char w = vflags_[std::size_t(m.target(h))];
           if(w & (singular | border)) break;
           h = m.next(m.opposite(m.next(h))); // straight on through a regular interior vertex
         }
@@ -110,8 +120,8 @@ public:
   }
 
 private:
-  std::vector<char> vflags_, cut_, seen_;
-  std::vector<unsigned char> degree_;
+  std::vector<char> cut_, seen_;
+  std::vector<unsigned char> vflags_, degree_;
   std::vector<F> stack_;
 };
 
@@ -129,21 +139,14 @@ public:
   typedef typename Mesh::Vertex_index V;
   typedef typename Mesh::Halfedge_index H;
   typedef typename Mesh::Face_index F;
-  enum : unsigned char { singular = 1, border = 2 };
+  enum : unsigned char { singular = patch_count_singular, border = patch_count_border };
   static constexpr std::uint32_t none = (std::numeric_limits<std::uint32_t>::max)();
 
   void build(const Mesh& m)
   {
     const std::size_t nv = m.num_vertices(), ne = m.num_edges(), nf = m.num_faces();
-    vflags.assign(nv, 0);
-    std::vector<unsigned char> degree(nv, 0);
-    for(H h : m.halfedges()) {
-      const std::size_t t = std::size_t(m.target(h));
-      if(degree[t] < 255) ++degree[t];
-      if(m.is_border(h)) vflags[t] = border;
-    }
-    for(std::size_t i = 0; i < nv; ++i)
-      if(degree[i] != 0 && degree[i] != ((vflags[i] & border) ? 3u : 4u)) vflags[i] |= singular;
+    std::vector<unsigned char> degree;
+    patch_count_vertex_flags(m, [](auto) { return false; }, vflags, degree);
     cut.assign(ne, 0);
     line_of.assign(ne, none);
     for(auto e : m.edges())
