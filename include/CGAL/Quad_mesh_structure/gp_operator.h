@@ -20,6 +20,7 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -366,6 +367,11 @@ public:
     if(r) commit();
     return r;
   }
+  /// Internal: `f(steps, removed_faces)` is called for every operator `find()` or `close()` returns,
+  /// while the successful trial that validated it is still pending (as after `trial()`):
+  /// the optimizer counts the patches of that state there instead of executing the
+  /// operator again to evaluate it. An empty `f` removes the observer.
+  void set_found_observer(std::function<void(const std::vector<Step>&, std::size_t)> f) { m_on_found = std::move(f); }
   /// Internal: (kept, removed) halfedges of the edges glued by the last successful run.
   const std::vector<std::pair<halfedge_descriptor, halfedge_descriptor> >& last_glued_edges() const { return m_glued; }
   /// \endcond
@@ -448,6 +454,9 @@ private:
       const std::vector<Step> steps = to_steps(cycle);
       const internal::Gp_walk_result r = m_executor->run(steps, predicted, true);
       if(r.ok()) {
+        if(m_on_found) {
+          try { m_on_found(steps, r.removed_faces); } catch(...) { m_executor->rollback(); throw; }
+        }
         m_executor->rollback();
         GP_operator<FaceGraph> op;
         op.steps = steps;
@@ -475,6 +484,7 @@ private:
   GP_search_statistics m_stats;
   bool m_prune_dead_ends = true;
   std::vector<std::pair<halfedge_descriptor, halfedge_descriptor> > m_glued;
+  std::function<void(const std::vector<Step>&, std::size_t)> m_on_found;
 };
 
 /// \ingroup PkgQuadMeshStructureGPOperatorsRef

@@ -287,18 +287,22 @@ public:
   // inside its bundle (the lines of all helices with this |pitch| and turn length), closed
   // by `finder`, with pitch-0 loops and the helices of two or more windings outside the
   // bundle protected.
-  // `without` counts the costs for which no column gave an operator. Touches nothing but
+  // `without` counts the costs for which no column gave an operator; `protection`, if
+  // given, receives the protected halfedges outside the loops' (sorted, see pooled_round()).
+  // Touches nothing but
   // `finder` (and the mesh it was built on, `m`, which it restores): the optimizer runs it
   // on several threads, each with its own copy of the mesh.
   static std::vector<Helix_correction<Mesh> > corrections(GP_operator_finder<Mesh>& finder, const Mesh& m, const Lines& lines,
                                                           const std::vector<Helix>& helices, const Helix& helix,
                                                           const std::vector<char>& protected_loops, std::uint32_t seed,
                                                           std::size_t columns, const std::vector<double>& costs,
-                                                          std::size_t& without)
+                                                          std::size_t& without,
+                                                          std::vector<std::size_t>* protection = nullptr)
   {
     std::vector<char> region, protect;
     std::vector<std::size_t> added;
     bundle_and_protection(m, lines, helices, helix, protected_loops, region, protect, &added);
+    if(protection) sorted_protection(added, *protection);
     // The protected halfedges as a list; the loops' ones are excluded in `finder` already
     // (configure()).
     std::vector<Halfedge_index> protect_list;
@@ -314,6 +318,14 @@ public:
     }
     return out;
   }
+  // `list` sorted, without repetitions, into `out`.
+  static void sorted_protection(const std::vector<std::size_t>& list, std::vector<std::size_t>& out)
+  {
+    out = list;
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+  }
+
   // The collapse costs every column is closed with.
   std::vector<double> closing_costs() const
   {
@@ -358,19 +370,24 @@ public:
       }
     }
     if(r) {
-      e.info.patches_before = patches;
-      e.info.faces_before = m.number_of_faces();
-      e.info.patches_after = patches_after;
-      e.info.removed_faces = r.removed_faces;
-      // Efficiency: patches gained per quad lost (+1, so lossless gains rank by size).
-      e.score = e.info.patches_after < patches
-                  ? double(patches - e.info.patches_after) / (1. + double(r.removed_faces)) : 0.;
+      set_figures(e, patches, m.number_of_faces(), patches_after, r.removed_faces);
       if(keep_child) {
         trial->collect_garbage();
         e.child = trial;
       }
     }
     return bool(r);
+  }
+
+  static void set_figures(Evaluated& e, std::size_t patches, std::size_t faces, std::size_t patches_after,
+                          std::size_t removed_faces)
+  {
+    e.info.patches_before = patches;
+    e.info.faces_before = faces;
+    e.info.patches_after = patches_after;
+    e.info.removed_faces = removed_faces;
+    // Efficiency: patches gained per quad lost (+1, so lossless gains rank by size).
+    e.score = patches_after < patches ? double(patches - patches_after) / (1. + double(removed_faces)) : 0.;
   }
 
   // The patches of `m` after `finder`'s pending successful trial (a GP_operator_finder or a
@@ -458,12 +475,31 @@ public:
   // the pool keeps them across rounds and searches only the helices that are new. Scores
   // (patches gained per quad) are refreshed lazily: the best cached score is re-evaluated on
   // the current mesh until the best one is current.
+  // An operator's figures counted during its search (see GP_operator_finder::set_found_observer()).
+  struct Trial_count
+  {
+    std::vector<GP_operator_step<Mesh> > steps;
+    std::size_t patches = 0, removed_faces = 0;
+    bool used = false;
+  };
+  static bool same_steps(const std::vector<GP_operator_step<Mesh> >& a, const std::vector<GP_operator_step<Mesh> >& b)
+  {
+    if(a.size() != b.size()) return false;
+    for(std::size_t i = 0; i < a.size(); ++i)
+      if(a[i].halfedge != b[i].halfedge || a[i].operation != b[i].operation) return false;
+    return true;
+  }
   struct Pooled
   {
     Evaluated e;
     std::size_t helix = 0;                                        // index into records_
     std::size_t evaluated_at = (std::numeric_limits<std::size_t>::max)(); // operation count
     bool alive = true;
+    // The figures of the trial that validated `e.op` in its search (operation count
+    // `counted_at`): its first evaluation, on the same mesh state, reads them instead of
+    // executing it again.
+    std::size_t counted_at = (std::numeric_limits<std::size_t>::max)();
+    std::size_t counted_patches = 0, counted_removed_faces = 0;
   };
   struct Helix_record
   {
@@ -686,6 +722,25 @@ public:
       return (std::max)(std::size_t(1), wanted);
     };
 
+    // Protection lists, by helix: from the helix's search this round, or computed when one of
+    // its entries is evaluated (protect_all()).
+    std::vector<std::vector<std::size_t> > protection(helices.size());
+    std::vector<char> has_protection(helices.size(), 0);
+    // The protections of the helices `his` (read-only on `m`, so on several threads: serial,
+    // they were 8 % of fertility's time).
+    auto protect_all = [&](const std::vector<std::size_t>& his) {
+      std::vector<std::size_t> todo;
+      for(std::size_t hi : his)
+        if(!has_protection[hi]) { has_protection[hi] = 1; todo.push_back(hi); }
+      internal::run_parallel_tasks(todo.size(), settings_.threads, [&](std::size_t k, std::size_t) {
+        const std::size_t hi = todo[k];
+        std::vector<char> region, protect_flags;
+        std::vector<std::size_t> list;
+        bundle_and_protection(m, lines, helices, helices[hi], protected_loops, region, protect_flags, &list);
+        sorted_protection(list, protection[hi]);
+      });
+    };
+
     // Helix searches are queued, then run in chunks on the lanes; their corrections enter
     // the pool in queue order, so the pool is the same whatever the number of threads.
     struct Search_task
@@ -699,11 +754,25 @@ public:
       CGAL::Real_timer search_timer;
       search_timer.start();
       std::vector<std::vector<Helix_correction<Mesh> > > found(end - begin);
+      std::vector<std::vector<Trial_count> > counted(end - begin);
+      std::vector<std::vector<std::size_t> > protections(end - begin);
       std::vector<std::size_t> without(end - begin, 0);
       internal::run_parallel_tasks(end - begin, n_lanes, [&](std::size_t k, std::size_t lane) {
         const Search_task& t = queued[begin + k];
-        found[k] = corrections(lane_finder(lane), lane_mesh(lane), lines, helices, helices[records_[t.record].current],
-                               protected_loops, t.seed, t.columns, t.costs, without[k]);
+        GP_operator_finder<Mesh>& finder = lane_finder(lane);
+        // Counts each operator found while the trial that validated it is pending.
+        struct Observer_guard
+        {
+          GP_operator_finder<Mesh>& f;
+          ~Observer_guard() { f.set_found_observer(nullptr); }
+        } guard{finder};
+        finder.set_found_observer([&, lane, k](const std::vector<GP_operator_step<Mesh> >& steps, std::size_t removed) {
+          counted[k].push_back(
+            Trial_count{steps, count_trial(lane_mesh(lane), finder, lane_counter(lane), layout, lane_incremental(lane)),
+                        removed});
+        });
+        found[k] = corrections(finder, lane_mesh(lane), lines, helices, helices[records_[t.record].current],
+                               protected_loops, t.seed, t.columns, t.costs, without[k], &protections[k]);
       });
       search_timer.stop();
       report_.seconds_search += search_timer.time();
@@ -711,6 +780,10 @@ public:
         const std::size_t i = begin + k;
         const std::size_t r = queued[i].record;
         const Helix& helix = helices[records_[r].current];
+        if(!has_protection[records_[r].current]) {
+          has_protection[records_[r].current] = 1;
+          protection[records_[r].current] = std::move(protections[k]);
+        }
         visitor_.on_helix_selected(helix);
         report_.helices_without_operator += without[k];
         for(auto& c : found[k]) {
@@ -720,6 +793,14 @@ public:
           p.e.info.helix_winding_number = helix.winding_number;
           p.e.info.closed_column = c.closed_column;
           p.helix = r;
+          for(Trial_count& tc : counted[k])
+            if(!tc.used && same_steps(tc.steps, p.e.op.steps)) {
+              tc.used = true;
+              p.counted_at = operations;
+              p.counted_patches = tc.patches;
+              p.counted_removed_faces = tc.removed_faces;
+              break;
+            }
           pool_.push_back(std::move(p));
         }
       }
@@ -767,26 +848,20 @@ public:
       search(pending[k], false);
     run_searches();
 
-    // Lazy selection. Protections are those of the current helices: the loops' (one mask)
-    // and, per helix, a list of the sides of the wound helices outside its bundle. (A mask
-    // per helix is 2652 x 370 KB, about 1 GB, on the 92,628-quad dragon.)
-    std::vector<std::vector<std::size_t> > protection(helices.size());
-    std::vector<char> has_protection(helices.size(), 0);
-    auto protect = [&](std::size_t hi) {
-      if(has_protection[hi]) return;
-      has_protection[hi] = 1;
-      std::vector<char> region, protect_flags;
-      bundle_and_protection(m, lines, helices, helices[hi], protected_loops, region, protect_flags, &protection[hi]);
-      std::sort(protection[hi].begin(), protection[hi].end());
-      protection[hi].erase(std::unique(protection[hi].begin(), protection[hi].end()), protection[hi].end());
-    };
+    // Lazy selection (below). Protections are those of the current helices: the loops' (one
+    // mask) and, per helix, a list of the sides of the wound helices outside its bundle. (A
+    // mask per helix is 2652 x 370 KB, about 1 GB, on the 92,628-quad dragon.)
     // Re-evaluates `p` on the current mesh (in `lane`; its protection computed already).
     auto refresh_on = [&](Pooled& p, std::size_t lane, std::size_t& evaluations) {
       const std::size_t hi = records_[p.helix].current;
       p.evaluated_at = operations;
       p.alive = !shifts_protected(p.e.op, protected_loops, protection[hi]) &&
                 lane_mesh(lane).number_of_faces() >= settings_.minimum_faces + p.e.op.predicted_removed_faces;
-      if(p.alive) {
+      if(p.alive && p.counted_at == operations) { // counted by its search, on this state
+        ++evaluations;
+        p.counted_at = npos;
+        set_figures(p.e, patches, lane_mesh(lane).number_of_faces(), p.counted_patches, p.counted_removed_faces);
+      } else if(p.alive) {
         ++evaluations;
         p.alive = evaluate_on(lane_mesh(lane), patches, p.e, false, lane_finder(lane), lane_counter(lane), layout,
                               lane_incremental(lane));
@@ -798,7 +873,9 @@ public:
       if(todo.empty()) return;
       CGAL::Real_timer evaluation_timer;
       evaluation_timer.start();
-      for(std::size_t i : todo) protect(records_[pool_[i].helix].current);
+      std::vector<std::size_t> his;
+      for(std::size_t i : todo) his.push_back(records_[pool_[i].helix].current);
+      protect_all(his);
       const std::size_t n_lanes = prepare_lanes(todo.size());
       std::vector<std::size_t> evaluations(n_lanes, 0);
       internal::run_parallel_tasks(todo.size(), n_lanes, [&](std::size_t k, std::size_t lane) {
