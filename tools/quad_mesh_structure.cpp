@@ -3,7 +3,7 @@
 //   quad_mesh_structure stats MESH [--json FILE|-] [--feature-angle DEG] [--repair]
 //   quad_mesh_structure base-complex MESH OUT [--patches OUT.ply] [--feature-angle DEG] [--repair]
 //   quad_mesh_structure optimize IN OUT [--json FILE|-] [--feature-angle DEG] [--allow-singularity-merges]
-//                                [--smoothing-iterations N] [--seed N] [--max-operations N] [--quiet]
+//                                [--smoothing-iterations N] [--seed N] [--max-operations N] [--no-coarsening] [--quiet]
 //   quad_mesh_structure demo [--output-dir DIR]
 #include "json_writer.h"
 
@@ -53,7 +53,7 @@ const char* usage_text =
   "  quad_mesh_structure base-complex MESH OUT [--patches OUT.ply] [--feature-angle DEG] [--repair]\n"
   "  quad_mesh_structure optimize IN OUT [--json FILE|-] [--feature-angle DEG] [--allow-singularity-merges]\n"
   "                     [--smoothing-iterations N] [--seed N] [--max-operations N] [--face-loss-weight W]\n"
-  "                     [--min-faces N] [--threads N] [--quiet]\n"
+  "                     [--min-faces N] [--threads N] [--no-coarsening] [--quiet]\n"
   "  quad_mesh_structure demo [--output-dir DIR]\n"
   "MESH: an all-quad OFF, OBJ or PLY file. --repair orients flipped faces and drops isolated\n"
   "vertices instead of rejecting the file. --feature-angle marks edges whose dihedral angle\n"
@@ -61,7 +61,9 @@ const char* usage_text =
   "never shifted nor merged by optimize). --helices writes the minimal q-helices as polylines\n"
   "(CGAL .polylines.txt) and lists them (pitch, turn length, length, winding number) on stdout.\n"
   "--threads: threads of optimize (default: the cores of this machine); the result is the same\n"
-  "with any number.\n";
+  "with any number. A uniform refinement (each quad of a coarser mesh split into four, as by\n"
+  "Catmull-Clark subdivision) is optimized on the coarsest mesh it refines and refined back;\n"
+  "--no-coarsening optimizes it as it is.\n";
 
 // Command-line arguments: positionals and --options with or without a value.
 struct Args
@@ -371,7 +373,8 @@ Optimize_result optimize_mesh(Mesh& m, Mesh::Property_map<Mesh::Edge_index, bool
     QMS::parameters::face_loss_weight(w,
     QMS::parameters::minimum_number_of_faces(min_faces,
     QMS::parameters::number_of_threads(threads,
-    CGAL::parameters::random_seed(seed).visitor(std::ref(visitor))))))))));
+    QMS::parameters::coarsen_uniform_refinements(!a.has("--no-coarsening"),
+    CGAL::parameters::random_seed(seed).visitor(std::ref(visitor)))))))))));
   r.hausdorff_relative = QMS::relative_Hausdorff_distance(input, m);
   r.jacobian = QMS::scaled_jacobian_statistics(m);
   return r;
@@ -387,6 +390,7 @@ Json optimize_json(const Optimize_result& r, bool with_features)
    .set("reached_maximum_number_of_operations", rep.reached_maximum_number_of_operations)
    .set("rounds", rep.rounds)
    .set("candidates_evaluated", rep.candidates_evaluated)
+   .set("refinement_levels", rep.refinement_levels)
    .set("seconds", rep.seconds)
    .set("seconds_by_phase", Json::object().set("detection", rep.seconds_detection).set("search", rep.seconds_search)
                               .set("evaluation", rep.seconds_evaluation).set("smoothing", rep.seconds_smoothing))
@@ -410,13 +414,16 @@ void print_optimize(std::ostream& os, const Optimize_result& r)
      << "  q-helices        " << std::setw(9) << rep.input_q_helices << "  " << std::setw(9) << rep.output_q_helices << "\n"
      << "  singular         " << std::setw(9) << rep.input.singular_vertices << "  " << std::setw(9) << rep.output.singular_vertices << "\n"
      << "  interior valences  " << histogram_text(rep.input.valences.interior) << "  ->  " << histogram_text(rep.output.valences.interior) << "\n"
+     << (rep.refinement_levels ? "  optimized on the mesh it refines (" + std::to_string(rep.refinement_levels) +
+                                  " times coarsened, " + std::to_string(rep.input.faces >> (2 * rep.refinement_levels)) + " quads)\n"
+                                : std::string())
      << "  operations " << rep.operations << ", " << rep.seconds << " s, Hausdorff " << r.hausdorff_relative
      << " of the diagonal, scaled Jacobian min " << r.jacobian.minimum << " mean " << r.jacobian.mean << "\n";
 }
 
 int cmd_optimize(int argc, char** argv)
 {
-  const Args a = parse(argc, argv, 2, {"--repair", "--allow-singularity-merges", "--quiet"},
+  const Args a = parse(argc, argv, 2, {"--repair", "--allow-singularity-merges", "--quiet", "--no-coarsening"},
                        {"--json", "--feature-angle", "--smoothing-iterations", "--seed", "--max-operations",
                         "--face-loss-weight", "--min-faces", "--threads"});
   if(a.positional.size() != 2) throw Usage_error("optimize takes IN and OUT");

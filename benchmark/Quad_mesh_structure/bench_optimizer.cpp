@@ -1,7 +1,8 @@
 // Cost of the full base-complex optimizer (issue 6): a generated shifted cube (Smoke, for CI),
-// fertility_3357q run to the end, and dragon_qex_23157q with its Catmull-Clark subdivisions
-// (1 and 2 levels: ~93k and ~370k quads) capped at a fixed number of operations so that the
-// cost per operation can be compared across sizes.
+// fertility_3357q run to the end, dragon_qex_23157q capped at a fixed number of operations and
+// run to the end, and (QMS_BENCH_HUGE=1) its Catmull-Clark subdivisions (1, 2 and 3 levels:
+// 92,628, 370,512 and 1,482,048 quads) run to the end: the optimizer recognizes them as
+// uniform refinements and works on the mesh they refine (coarsen_uniform_refinements).
 //
 // Every iteration optimizes a fresh copy of the input; the copy is made with the timer paused.
 // Counters: quads_in/out, patches_in/out, operations, s_per_op (seconds per applied operation,
@@ -60,6 +61,7 @@ void optimize(benchmark::State& state, const Mesh& input, std::size_t max_ops, u
   state.counters["s_search"] = report.seconds_search;
   state.counters["s_eval"] = report.seconds_evaluation;
   state.counters["s_smooth"] = report.seconds_smoothing;
+  state.counters["levels"] = double(report.refinement_levels);
   state.counters["peak_MiB"] = qms_bench::peak_memory_mib();
 }
 
@@ -85,9 +87,6 @@ void BM_Optimizer_Dragon_Capped(benchmark::State& state)
 {
   optimize(state, qms_bench::subdivided_dragon(int(state.range(0))), dragon_operation_cap, unsigned(state.range(1)));
 }
-// Levels 1 and 2 only with QMS_BENCH_HUGE=1 (see main()): on them no single GP-operator
-// improves, so the 20 operators never come and the run lasts until the optimizer gives up
-// (the 92,628-quad level had not after 15 minutes).
 BENCHMARK(BM_Optimizer_Dragon_Capped)->Args({0, 1})->Args({0, 2})->Iterations(1)->Unit(benchmark::kMillisecond);
 
 // Uncapped: the issue's "dragon_qex_23157q in <= 10 s" target. range(0) = levels, range(1) = threads
@@ -100,24 +99,20 @@ BENCHMARK(BM_Optimizer_Dragon_Full)->Args({0, 1})->Args({0, 2})->Iterations(1)->
 
 } // namespace
 
-// QMS_BENCH_HUGE=1 also registers the subdivided dragons: capped runs of 1 and 2 Catmull-Clark
-// levels, and capped and full runs of the 1.48M-quad dragon (3 levels), for the issue's
-// "<= 5 min and <= 4 GB" target. Off by default (tens of minutes, GBs).
+// QMS_BENCH_HUGE=1 also registers full runs of the subdivided dragons (1, 2 and 3 levels), the
+// last for the issue's "1.48M quads in <= 5 min and <= 4 GB" target. Off by default (minutes,
+// GBs). Without coarsening no single operator improves them (the 92,628-quad one had not
+// finished its first pass over 2652 helices in 375 s).
 int main(int argc, char** argv)
 {
   const char* huge = std::getenv("QMS_BENCH_HUGE");
   if(huge && std::string(huge) == "1") {
-    for(int level : {1, 2})
-      benchmark::RegisterBenchmark(("BM_Optimizer_Dragon_Capped/" + std::to_string(level) + "/2").c_str(),
+    for(int level : {1, 2, 3})
+      benchmark::RegisterBenchmark(("BM_Optimizer_Dragon_Full/" + std::to_string(level) + "/2").c_str(),
                                    [level](benchmark::State& st) {
-                                     optimize(st, qms_bench::subdivided_dragon(level), dragon_operation_cap, 2);
+                                     optimize(st, qms_bench::subdivided_dragon(level),
+                                              (std::numeric_limits<std::size_t>::max)(), 2);
                                    })->Iterations(1)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark("BM_Optimizer_Dragon_Capped/3", [](benchmark::State& st) {
-      optimize(st, qms_bench::subdivided_dragon(3), dragon_operation_cap, 2);
-    })->Iterations(1)->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark("BM_Optimizer_Dragon_Full/3", [](benchmark::State& st) {
-      optimize(st, qms_bench::subdivided_dragon(3), (std::numeric_limits<std::size_t>::max)(), 2);
-    })->Iterations(1)->Unit(benchmark::kMillisecond);
   }
   benchmark::Initialize(&argc, argv);
   if(benchmark::ReportUnrecognizedArguments(argc, argv))

@@ -16,6 +16,7 @@
 #include <CGAL/Quad_mesh_structure/singular_vertices.h>
 
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
+#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -405,7 +406,10 @@ TEST_P(OptimizerEveryOperator, InvariantsHoldAfterEachOperatorAndRound)
   const Invariants before(m);
   Recording_visitor v;
   v.invariants = &before;
-  run_and_check(m, file + " seed " + std::to_string(seed), v, CGAL::parameters::random_seed(seed));
+  // The visitor inspects the mesh the operators edit: with the generated cube's coarsening
+  // that is its coarse mesh, not `m` (tested in UniformRefinement.*).
+  run_and_check(m, file + " seed " + std::to_string(seed), v,
+                QMS::parameters::coarsen_uniform_refinements(false, CGAL::parameters::random_seed(seed)));
   EXPECT_TRUE(v.errors.empty());
   std::cout << "    checked " << v.applied.size() << " applied operators and " << v.progress.size() << " rounds\n";
 }
@@ -840,7 +844,9 @@ TEST_P(OptimizerShiftedCube, ReachesSixPatchesKeepingAllQuads)
   Recording_visitor v;
   const Invariants before(m);
   v.invariants = &before;
-  const Report r = run_and_check(m, "cube 8 band shift " + std::to_string(s), v, CGAL::parameters::random_seed(0));
+  // (The visitor inspects `m`: no coarsening, see OptimizerEveryOperator.)
+  const Report r = run_and_check(m, "cube 8 band shift " + std::to_string(s), v,
+                                 QMS::parameters::coarsen_uniform_refinements(false, CGAL::parameters::random_seed(0)));
   std::cout << "    cube 8 shift " << s << ": " << r.output.base_complex.number_of_patches << " patches, "
             << m.number_of_faces() << " faces, " << count_valence(m, 3) << " valence-3 vertices\n";
   EXPECT_EQ(r.output.base_complex.number_of_patches, 6u);
@@ -983,4 +989,147 @@ TEST(OptimizerFeatures, FertilityWithFeaturesKeepsThem)
             << in.base_complex_with_features.number_of_patches << " -> " << out.base_complex_with_features.number_of_patches
             << ", feature edges " << in.base_complex_with_features.number_of_feature_edges << " -> "
             << out.base_complex_with_features.number_of_feature_edges << ", worst drift " << worst << "\n";
+}
+
+// ---------------------------------------------------------------------------------------
+// Uniform refinements: optimized on the mesh they refine
+// ---------------------------------------------------------------------------------------
+
+namespace {
+
+Mesh catmull_clark(const Mesh& m, int levels)
+{
+  Mesh f = m;
+  CGAL::Subdivision_method_3::CatmullClark_subdivision(f, CGAL::parameters::number_of_iterations(levels));
+  return f;
+}
+
+const CGAL::Constant_property_map<Edge_index, bool> no_feature(false);
+const CGAL::Constant_property_map<Vertex_index, bool> no_constraint(false);
+
+} // namespace
+
+TEST(UniformRefinement, CoarsensCatmullClarkLevelsAndRefinesBack)
+{
+  Mesh cube;
+  QMS::make_quad_cube(3, cube, 1); // 3 quads per side: not itself a refinement
+  const Mesh fine = catmull_clark(cube, 2);
+  QMS::internal::Uniform_coarsening<K::Point_3> c1, c2, c3;
+  ASSERT_TRUE(QMS::internal::coarsen_uniform_refinement(fine, no_feature, no_constraint, c1));
+  EXPECT_EQ(c1.coarse.number_of_faces(), 216u);
+  ASSERT_TRUE(QMS::internal::coarsen_uniform_refinement(c1.coarse, no_feature, no_constraint, c2));
+  EXPECT_EQ(c2.coarse.number_of_faces(), 54u);
+  EXPECT_EQ(c2.coarse.number_of_vertices(), cube.number_of_vertices());
+  EXPECT_EQ(QMS::singular_valences(c2.coarse), QMS::singular_valences(cube));
+  EXPECT_EQ(count_patches(c2.coarse), count_patches(fine)) << "a refinement has its coarse mesh's base complex";
+  EXPECT_FALSE(QMS::internal::coarsen_uniform_refinement(c2.coarse, no_feature, no_constraint, c3));
+  std::vector<char> ff, fc;
+  const Mesh back = QMS::internal::refine_uniformly(c1.coarse, c1.coarse_feature, c1.coarse_constrained, ff, fc);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(back));
+  EXPECT_EQ(back.number_of_faces(), fine.number_of_faces());
+  EXPECT_EQ(back.number_of_vertices(), fine.number_of_vertices());
+  EXPECT_EQ(QMS::singular_valences(back), QMS::singular_valences(fine));
+  EXPECT_EQ(count_patches(back), count_patches(fine));
+}
+
+TEST(UniformRefinement, RealQuadrangulationsAreNotRefinementsTheirSubdivisionsAre)
+{
+  for(const auto& r : qms_test::reference_figures()) {
+    SCOPED_TRACE(r.file);
+    Mesh m;
+    ASSERT_TRUE(qms_test::read_shared_mesh(r.file, m));
+    QMS::internal::Uniform_coarsening<K::Point_3> c;
+    const bool coarse = QMS::internal::coarsen_uniform_refinement(m, no_feature, no_constraint, c);
+    // The regular torus (12 x 24) refines a 6 x 12 one; no other mesh refines another.
+    EXPECT_EQ(coarse, r.file == "torus_regular_288q.off");
+    if(r.file != "botijo_miq_qex_1056q.obj" && r.file != "halftunnel_784q_bnd.off") continue;
+    const Mesh fine = catmull_clark(m, 1);
+    ASSERT_TRUE(QMS::internal::coarsen_uniform_refinement(fine, no_feature, no_constraint, c));
+    EXPECT_EQ(c.coarse.number_of_faces(), m.number_of_faces());
+    EXPECT_EQ(QMS::singular_valences(c.coarse), QMS::singular_valences(m));
+    EXPECT_EQ(count_patches(c.coarse), count_patches(m));
+  }
+}
+
+TEST(UniformRefinement, FeaturesMustBeWholeCoarseEdgesConstraintsCorners)
+{
+  Mesh cube;
+  QMS::make_quad_cube(2, cube);
+  const Mesh fine = catmull_clark(cube, 1);
+  QMS::internal::Uniform_coarsening<K::Point_3> c;
+  // Both halves of a coarse edge: kept as a coarse feature.
+  std::vector<char> feature(fine.number_of_edges(), 0), constrained(fine.number_of_vertices(), 0);
+  const Vertex_index corner(0); // CGAL's subdivision keeps the old vertices first
+  const auto h = halfedge(corner, fine);
+  const Vertex_index edge_point = source(h, fine);
+  feature[std::size_t(edge(h, fine))] = 1;
+  // The other half: on from the edge point, straight across its fan, to the next corner.
+  const auto other_half = next(opposite(next(opposite(h, fine), fine), fine), fine);
+  feature[std::size_t(edge(other_half, fine))] = 1;
+  QMS::internal::Flag_map<Edge_index> fm{&feature};
+  QMS::internal::Flag_map<Vertex_index> cm{&constrained};
+  ASSERT_TRUE(QMS::internal::coarsen_uniform_refinement(fine, fm, cm, c));
+  EXPECT_EQ(std::count(c.coarse_feature.begin(), c.coarse_feature.end(), 1), 1);
+  // One half only: not a coarse edge's feature.
+  feature[std::size_t(edge(other_half, fine))] = 0;
+  EXPECT_FALSE(QMS::internal::coarsen_uniform_refinement(fine, fm, cm, c));
+  feature.assign(fine.number_of_edges(), 0);
+  constrained[std::size_t(corner)] = 1; // a corner: kept
+  ASSERT_TRUE(QMS::internal::coarsen_uniform_refinement(fine, fm, cm, c));
+  EXPECT_EQ(std::count(c.coarse_constrained.begin(), c.coarse_constrained.end(), 1), 1);
+  constrained[std::size_t(edge_point)] = 1; // an edge point: no coarse vertex
+  EXPECT_FALSE(QMS::internal::coarsen_uniform_refinement(fine, fm, cm, c));
+}
+
+// The subdivided cube with a shifted band (shift 2 on 8 x 8 sides): optimized on the cube it
+// refines (shift 1 on 4 x 4), it gets that cube's 6 patches back, as without coarsening.
+TEST(UniformRefinement, SubdividedShiftedCubeIsRepairedOnItsCoarseMesh)
+{
+  Mesh cube;
+  QMS::make_quad_cube(4, cube, 1);
+  Mesh m = catmull_clark(cube, 1);
+  const Invariants before(m);
+  Recording_visitor v;
+  const Report r = QMS::optimize_base_complex(m, CGAL::parameters::random_seed(0).visitor(std::ref(v)));
+  EXPECT_EQ(before.violations(m), "");
+  EXPECT_EQ(r.refinement_levels, 1u);
+  EXPECT_EQ(r.output.base_complex.number_of_patches, 6u);
+  EXPECT_EQ(count_patches(m), 6u);
+  EXPECT_EQ(m.number_of_faces(), 384u);
+  EXPECT_EQ(r.output.faces, m.number_of_faces());
+  EXPECT_EQ(r.input.faces, 384u);
+  EXPECT_EQ(r.trajectory.front().faces, 384u);
+  EXPECT_EQ(r.trajectory.back().patches, 6u);
+  Mesh same = catmull_clark(cube, 1);
+  const Report off = QMS::optimize_base_complex(same, QMS::parameters::coarsen_uniform_refinements(false));
+  EXPECT_EQ(off.refinement_levels, 0u);
+  std::cout << "  subdivided shifted cube: " << before.patches << " patches -> " << r.output.base_complex.number_of_patches
+            << " coarsened, " << off.output.base_complex.number_of_patches << " without\n";
+}
+
+// A real quadrangulation subdivided once: the refined result has the base complex of the
+// coarse mesh's result, keeps every invariant and lies on the input surface.
+TEST(UniformRefinement, SubdividedBotijoMatchesItsCoarseOptimization)
+{
+  Mesh botijo;
+  ASSERT_TRUE(qms_test::read_shared_mesh("botijo_miq_qex_1056q.obj", botijo));
+  Mesh m = catmull_clark(botijo, 1);
+  QMS::internal::Uniform_coarsening<K::Point_3> c;
+  ASSERT_TRUE(QMS::internal::coarsen_uniform_refinement(m, no_feature, no_constraint, c));
+  Mesh coarse = c.coarse;
+  const Report rc = QMS::optimize_base_complex(coarse, CGAL::parameters::random_seed(0));
+  const Invariants before(m);
+  const Report r = QMS::optimize_base_complex(m, CGAL::parameters::random_seed(0));
+  EXPECT_EQ(before.violations(m), "");
+  EXPECT_EQ(r.refinement_levels, 1u);
+  EXPECT_EQ(r.operations, rc.operations);
+  EXPECT_EQ(r.output.base_complex.number_of_patches, rc.output.base_complex.number_of_patches);
+  EXPECT_EQ(m.number_of_faces(), 4 * coarse.number_of_faces());
+  EXPECT_LT(r.output.base_complex.number_of_patches, r.input.base_complex.number_of_patches);
+  const double h = QMS::relative_Hausdorff_distance(m, catmull_clark(botijo, 1));
+  EXPECT_LT(h, 0.05);
+  std::cout << "  subdivided botijo: " << r.input.faces << " quads / " << r.input.base_complex.number_of_patches
+            << " patches -> " << r.output.faces << " / " << r.output.base_complex.number_of_patches
+            << " (coarse run: " << rc.output.faces << " / " << rc.output.base_complex.number_of_patches
+            << "), Hausdorff " << h << " of the diagonal\n";
 }

@@ -15,6 +15,9 @@
 #include <CGAL/Quad_mesh_structure/tangential_smoothing.h>
 #include <CGAL/Quad_mesh_structure/internal/parallel_tasks.h>
 #include <CGAL/Quad_mesh_structure/internal/patch_count.h>
+#include <CGAL/Quad_mesh_structure/internal/uniform_refinement.h>
+#include <deque>
+#include <functional>
 
 #include <CGAL/Real_timer.h>
 #include <CGAL/Surface_mesh.h>
@@ -64,6 +67,10 @@ struct Base_complex_optimization_report
   std::size_t helices_without_operator = 0; ///< helix attempts where no GP-operator was found
   /// whether the optimizer stopped because of `maximum_number_of_operations`
   bool reached_maximum_number_of_operations = false;
+  /// how many times the input was coarsened (see `coarsen_uniform_refinements`): the
+  /// operators, rounds, candidates and trajectory operations are those of the coarsest mesh,
+  /// the trajectory's faces those of the refined states
+  std::size_t refinement_levels = 0;
   /// seconds spent detecting q-helices
   double seconds_detection = 0, seconds_search = 0, seconds_evaluation = 0, seconds_smoothing = 0;
   double seconds = 0;                   ///< total
@@ -1263,104 +1270,11 @@ private:
 
 } // namespace internal
 
-/// \ingroup PkgQuadMeshStructureOptimizerRef
-/// Optimizes the base complex of the all-quad mesh `pm` without changing its singularities
-/// (Section 3 of the paper, with trial evaluation). Each round detects the minimal
-/// q-helices and, for every helix not seen in an earlier round (at most 120, or 10 on meshes
-/// of 10,000 quads or more), computes its GP-operator corrections (`q_helix_corrections()`:
-/// columns across the helix bundle, both shift directions, each column closed by the
-/// cheapest cycle with collapse steps costing 3, and in rounds where nothing improves also
-/// by the paper's shortest cycle; on meshes of 10,000 quads or more the helices beyond the
-/// bound are searched 10 at a time until one improves); a helix
-/// that continues one the last operators changed keeps that helix's surviving corrections
-/// and gets 2 new columns instead of 6. Pitch-0 quad loops are protected (no shift of an edge
-/// beside them), as are helices with at least two windings outside the bundle being
-/// repaired. The corrections of all helices form a pool kept across rounds (an operator
-/// changes the mesh only along its path; operators that lost an edge are dropped). Each
-/// candidate is trial-executed and its base-complex patches counted; the pool is ranked by
-/// patches gained per quad removed (plus one) and re-evaluated lazily on the current mesh
-/// until the best candidate is current. It is applied if it improves (gains more than
-/// `face_loss_weight` patches per removed quad). When nothing improves on a mesh of fewer
-/// than 10,000 quads, a bounded depth-first look-ahead over lossless operators (shift rings,
-/// worse states allowed) searches for a better state: the cubes with a shifted band need it.
-/// After every round
-/// the surroundings of its operators are relaxed tangentially (projected onto the input
-/// surface); the returned mesh is relaxed everywhere. The mesh
-/// with the fewest patches seen is returned.
-///
-/// The returned mesh is a valid all-quad `Surface_mesh` with the same Euler characteristic
-/// and the same singular vertices (valences) as the input; its garbage is collected (indices
-/// renumbered). Strong guarantee: if the input is not a valid all-quad mesh,
-/// `Invalid_quad_mesh` is thrown before anything changes; if anything throws later (a
-/// visitor, `std::bad_alloc`), `pm` is restored exactly and the exception propagates.
-/// Deterministic: the same input and seed give the same output.
-///
-/// \cgalNamedParamsBegin
-///   \cgalParamNBegin{vertex_point_map}
-///     \cgalParamDescription{the vertex positions the optimizer reads and writes (it works on
-///       `pm`'s own points in between, which it gives back unchanged)}
-///     \cgalParamType{a class model of `ReadWritePropertyMap` with `vertex_descriptor` as key and `Point` as value}
-///     \cgalParamDefault{`get(CGAL::vertex_point, pm)`}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{edge_is_feature_map}
-///     \cgalParamDescription{feature edges: never shifted, two feature lines never merged,
-///       feature vertices slide along their lines when smoothing; updated where edges are glued}
-///     \cgalParamType{a class model of `ReadWritePropertyMap` with `edge_descriptor` as key and `bool` as value}
-///     \cgalParamDefault{no feature edges}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{vertex_is_constrained_map}
-///     \cgalParamDescription{vertices never merged or moved}
-///     \cgalParamType{a class model of `ReadablePropertyMap` with `vertex_descriptor` as key and `bool` as value}
-///     \cgalParamDefault{no constrained vertex}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{allow_singularity_merges}
-///     \cgalParamDescription{whether a GP-operator may merge singular vertices (the valences then change)}
-///     \cgalParamType{Boolean}
-///     \cgalParamDefault{`false`}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{number_of_smoothing_iterations}
-///     \cgalParamDescription{tangential relaxation sweeps after each round, around its
-///       operators (the final mesh gets twice as many, everywhere)}
-///     \cgalParamType{unsigned int}
-///     \cgalParamDefault{`2`}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{random_seed}
-///     \cgalParamDescription{seed of the order in which correction columns are tried}
-///     \cgalParamType{unsigned int}
-///     \cgalParamDefault{`0`}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{face_loss_weight}
-///     \cgalParamDescription{how many patches a removed quad costs when operators are ranked:
-///       an operator is applied only if it gains more patches than this times the quads it removes}
-///     \cgalParamType{double}
-///     \cgalParamDefault{`0.0` (any operator that removes patches improves)}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{minimum_number_of_faces}
-///     \cgalParamDescription{no GP-operator is applied that would leave fewer faces}
-///     \cgalParamType{std::size_t}
-///     \cgalParamDefault{`0`}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{maximum_number_of_operations}
-///     \cgalParamDescription{upper bound on applied GP-operators}
-///     \cgalParamType{std::size_t}
-///     \cgalParamDefault{unlimited}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{number_of_threads}
-///     \cgalParamDescription{threads for the GP-operator searches and the first trial
-///       executions of each round (`std::thread`; each helper thread works on its own copy of
-///       the mesh); the result is the same with any number}
-///     \cgalParamType{unsigned int}
-///     \cgalParamDefault{`1`}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{visitor}
-///     \cgalParamDescription{told of every detection, candidate and applied operator, and progress}
-///     \cgalParamType{a class derived from `Base_complex_optimization_visitor_base`}
-///     \cgalParamDefault{`Base_complex_optimization_visitor_base`}
-///   \cgalParamNEnd
-/// \cgalNamedParamsEnd
-template <class Point, class NamedParameters = parameters::Default>
-Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>& pm,
-                                                       const NamedParameters& np = parameters::default_values())
+namespace internal {
+
+// optimize_base_complex() on `pm` itself (no coarsening).
+template <class Point, class NamedParameters>
+Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& pm, const NamedParameters& np)
 {
   typedef CGAL::Surface_mesh<Point> Mesh;
   typedef typename Mesh::Edge_index Edge_index;
@@ -1564,6 +1478,297 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
   remove_own_maps();
   report.seconds = total.time();
   return report;
+}
+
+// A flag per element index, as a readable property map (the coarsening's inputs).
+template <class Key>
+struct Flag_map
+{
+  typedef Key key_type;
+  typedef bool value_type;
+  typedef bool reference;
+  typedef boost::readable_property_map_tag category;
+  const std::vector<char>* flags = nullptr;
+  friend bool get(const Flag_map& m, Key k) { return (*m.flags)[std::size_t(k)] != 0; }
+};
+
+// The user's visitor for a run on a coarsened mesh: faces are counted on the refined states
+// (times `scale`), as in the report's trajectory; everything else is the coarse mesh's.
+template <class Inner>
+struct Refined_figures_visitor : Base_complex_optimization_visitor_base
+{
+  Inner* inner = nullptr;
+  std::size_t scale = 1;
+  template <class Detection>
+  void on_helices_detected(const Detection& d) { inner->on_helices_detected(d); }
+  template <class Helix>
+  void on_helix_selected(const Helix& h) { inner->on_helix_selected(h); }
+  Base_complex_optimization_candidate refined(Base_complex_optimization_candidate c) const
+  {
+    c.faces_before *= scale;
+    c.removed_faces *= scale;
+    return c;
+  }
+  template <class GPOperator>
+  void on_operator_rejected(const GPOperator& op, const Base_complex_optimization_candidate& c)
+  {
+    inner->on_operator_rejected(op, refined(c));
+  }
+  template <class GPOperator>
+  void on_operator_applied(const GPOperator& op, const Base_complex_optimization_candidate& c)
+  {
+    inner->on_operator_applied(op, refined(c));
+  }
+  void on_progress(Base_complex_optimization_progress p)
+  {
+    p.faces *= scale;
+    inner->on_progress(p);
+  }
+};
+
+} // namespace internal
+
+/// \ingroup PkgQuadMeshStructureOptimizerRef
+/// Optimizes the base complex of the all-quad mesh `pm` without changing its singularities
+/// (Section 3 of the paper, with trial evaluation). Each round detects the minimal
+/// q-helices and, for every helix not seen in an earlier round (at most 120, or 10 on meshes
+/// of 10,000 quads or more), computes its GP-operator corrections (`q_helix_corrections()`:
+/// columns across the helix bundle, both shift directions, each column closed by the
+/// cheapest cycle with collapse steps costing 3, and in rounds where nothing improves also
+/// by the paper's shortest cycle; on meshes of 10,000 quads or more the helices beyond the
+/// bound are searched 10 at a time until one improves); a helix
+/// that continues one the last operators changed keeps that helix's surviving corrections
+/// and gets 2 new columns instead of 6. Pitch-0 quad loops are protected (no shift of an edge
+/// beside them), as are helices with at least two windings outside the bundle being
+/// repaired. The corrections of all helices form a pool kept across rounds (an operator
+/// changes the mesh only along its path; operators that lost an edge are dropped). Each
+/// candidate is trial-executed and its base-complex patches counted; the pool is ranked by
+/// patches gained per quad removed (plus one) and re-evaluated lazily on the current mesh
+/// until the best candidate is current. It is applied if it improves (gains more than
+/// `face_loss_weight` patches per removed quad). When nothing improves on a mesh of fewer
+/// than 10,000 quads, a bounded depth-first look-ahead over lossless operators (shift rings,
+/// worse states allowed) searches for a better state: the cubes with a shifted band need it.
+/// After every round
+/// the surroundings of its operators are relaxed tangentially (projected onto the input
+/// surface); the returned mesh is relaxed everywhere. The mesh
+/// with the fewest patches seen is returned.
+///
+/// The returned mesh is a valid all-quad `Surface_mesh` with the same Euler characteristic
+/// and the same singular vertices (valences) as the input; its garbage is collected (indices
+/// renumbered). Strong guarantee: if the input is not a valid all-quad mesh,
+/// `Invalid_quad_mesh` is thrown before anything changes; if anything throws later (a
+/// visitor, `std::bad_alloc`), `pm` is restored exactly and the exception propagates.
+/// Deterministic: the same input and seed give the same output.
+///
+/// If `pm` is a uniform refinement (every quad split into four, as by one step of
+/// Catmull-Clark or linear subdivision; recognized from the connectivity, every singular
+/// vertex a corner of the coarser mesh), no single GP-operator improves it: every pitch is
+/// even. The optimizer then works on the coarsest mesh `pm` refines (its operators are those
+/// of two, four, ... units of pitch on `pm`), refines the result back and relaxes it onto the
+/// input surface. The visitor hears of the coarsest mesh's helices and operators;
+/// `Base_complex_optimization_report::refinement_levels` says how many times it coarsened.
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the vertex positions the optimizer reads and writes (it works on
+///       `pm`'s own points in between, which it gives back unchanged)}
+///     \cgalParamType{a class model of `ReadWritePropertyMap` with `vertex_descriptor` as key and `Point` as value}
+///     \cgalParamDefault{`get(CGAL::vertex_point, pm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{edge_is_feature_map}
+///     \cgalParamDescription{feature edges: never shifted, two feature lines never merged,
+///       feature vertices slide along their lines when smoothing; updated where edges are glued}
+///     \cgalParamType{a class model of `ReadWritePropertyMap` with `edge_descriptor` as key and `bool` as value}
+///     \cgalParamDefault{no feature edges}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_is_constrained_map}
+///     \cgalParamDescription{vertices never merged or moved}
+///     \cgalParamType{a class model of `ReadablePropertyMap` with `vertex_descriptor` as key and `bool` as value}
+///     \cgalParamDefault{no constrained vertex}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{allow_singularity_merges}
+///     \cgalParamDescription{whether a GP-operator may merge singular vertices (the valences then change)}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_smoothing_iterations}
+///     \cgalParamDescription{tangential relaxation sweeps after each round, around its
+///       operators (the final mesh gets twice as many, everywhere)}
+///     \cgalParamType{unsigned int}
+///     \cgalParamDefault{`2`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{random_seed}
+///     \cgalParamDescription{seed of the order in which correction columns are tried}
+///     \cgalParamType{unsigned int}
+///     \cgalParamDefault{`0`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_loss_weight}
+///     \cgalParamDescription{how many patches a removed quad costs when operators are ranked:
+///       an operator is applied only if it gains more patches than this times the quads it removes}
+///     \cgalParamType{double}
+///     \cgalParamDefault{`0.0` (any operator that removes patches improves)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{minimum_number_of_faces}
+///     \cgalParamDescription{no GP-operator is applied that would leave fewer faces}
+///     \cgalParamType{std::size_t}
+///     \cgalParamDefault{`0`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{maximum_number_of_operations}
+///     \cgalParamDescription{upper bound on applied GP-operators}
+///     \cgalParamType{std::size_t}
+///     \cgalParamDefault{unlimited}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_threads}
+///     \cgalParamDescription{threads for the GP-operator searches and the first trial
+///       executions of each round (`std::thread`; each helper thread works on its own copy of
+///       the mesh); the result is the same with any number}
+///     \cgalParamType{unsigned int}
+///     \cgalParamDefault{`1`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{coarsen_uniform_refinements}
+///     \cgalParamDescription{whether a uniform refinement is optimized on the mesh it refines
+///       (see above; not with a user `vertex_point_map`)}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{visitor}
+///     \cgalParamDescription{told of every detection, candidate and applied operator, and progress}
+///     \cgalParamType{a class derived from `Base_complex_optimization_visitor_base`}
+///     \cgalParamDefault{`Base_complex_optimization_visitor_base`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+template <class Point, class NamedParameters = parameters::Default>
+Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>& pm,
+                                                       const NamedParameters& np = parameters::default_values())
+{
+  typedef CGAL::Surface_mesh<Point> Mesh;
+  typedef typename Mesh::Edge_index Edge_index;
+  typedef typename Mesh::Vertex_index Vertex_index;
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  constexpr bool user_points =
+    !CGAL::parameters::is_default_parameter<NamedParameters, CGAL::internal_np::vertex_point_t>::value;
+  if constexpr(user_points) {
+    return internal::optimize_one_level(pm, np); // (no coarsening with the user's points)
+  } else {
+    CGAL::Real_timer total;
+    total.start();
+    {
+      const Mesh_check c = check_quad_mesh(pm);
+      if(!c)
+        throw Invalid_quad_mesh(c.defect, "optimize_base_complex: " + c.message);
+    }
+    if(pm.has_garbage())
+      pm.collect_garbage();
+    auto user_features = choose_parameter(get_parameter(np, internal_np::edge_is_feature),
+                                          CGAL::Constant_property_map<Edge_index, bool>(false));
+    auto user_constrained = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
+                                             CGAL::Constant_property_map<Vertex_index, bool>(false));
+    const bool coarsen = choose_parameter(get_parameter(np, internal_np::coarsen_uniform_refinements), true);
+    const std::size_t min_faces =
+      choose_parameter(get_parameter(np, internal_np::minimum_number_of_faces), std::size_t(0));
+    const unsigned int smoothing =
+      choose_parameter(get_parameter(np, internal_np::number_of_smoothing_iterations), 2u);
+
+    // The coarsest mesh the input uniformly refines (each level a quarter of the faces).
+    std::vector<char> feature(pm.number_of_edges()), constrained(pm.number_of_vertices());
+    for(Edge_index e : pm.edges()) feature[std::size_t(e)] = get(user_features, e) ? 1 : 0;
+    for(Vertex_index v : pm.vertices()) constrained[std::size_t(v)] = get(user_constrained, v) ? 1 : 0;
+    std::deque<internal::Uniform_coarsening<Point> > levels; // deque: push_back keeps references
+    for(const Mesh* fine = &pm; coarsen;) {
+      internal::Uniform_coarsening<Point> c;
+      if(!internal::coarsen_uniform_refinement(*fine, internal::Flag_map<Edge_index>{&feature},
+                                               internal::Flag_map<Vertex_index>{&constrained}, c))
+        break;
+      feature = c.coarse_feature;
+      constrained = c.coarse_constrained;
+      levels.push_back(std::move(c));
+      fine = &levels.back().coarse;
+    }
+    Mesh& work = levels.empty() ? pm : levels.back().coarse;
+    // Its flags as properties of `work`: they follow every operator.
+    auto work_feature = work.template add_property_map<Edge_index, bool>("e:qms_level_feature", false).first;
+    auto work_constrained = work.template add_property_map<Vertex_index, bool>("v:qms_level_constrained", false).first;
+    for(Edge_index e : work.edges()) work_feature[e] = feature[std::size_t(e)] != 0;
+    for(Vertex_index v : work.vertices()) work_constrained[v] = constrained[std::size_t(v)] != 0;
+    auto remove_work_maps = [&]() {
+      work.remove_property_map(work_feature);
+      work.remove_property_map(work_constrained);
+    };
+    std::size_t scale = 1;
+    for(std::size_t k = 0; k < levels.size(); ++k) scale *= 4;
+    Base_complex_optimization_visitor_base default_visitor;
+    auto&& user_visitor =
+      choose_parameter(CGAL::parameters::get_parameter_reference(np, CGAL::internal_np::visitor), default_visitor);
+    internal::Refined_figures_visitor<std::remove_reference_t<decltype(user_visitor)> > visitor;
+    visitor.inner = &user_visitor;
+    visitor.scale = scale;
+    Base_complex_optimization_report report;
+    try {
+      report = internal::optimize_one_level(work,
+        parameters::edge_is_feature_map(work_feature,
+          parameters::minimum_number_of_faces((min_faces + scale - 1) / scale,
+            np.vertex_is_constrained_map(work_constrained).visitor(std::ref(visitor)))));
+    } catch(...) {
+      remove_work_maps();
+      throw;
+    }
+    if(levels.empty()) {
+      for(Edge_index e : pm.edges()) put(user_features, e, bool(work_feature[e]));
+      remove_work_maps();
+      report.seconds = total.time();
+      return report;
+    }
+    report.refinement_levels = levels.size();
+    for(auto& t : report.trajectory) t.faces *= scale;
+    if(report.operations == 0) { // nothing applied: pm stays as it is
+      report.input = compute_quad_mesh_statistics(pm, parameters::edge_is_feature_map(user_features));
+      report.input_q_helices = detect_q_helices(pm).helices.size();
+      report.output = report.input;
+      report.output_q_helices = report.input_q_helices;
+      report.seconds = total.time();
+      return report;
+    }
+    // Refined back level by level, then put onto the input surface by the smoothing (every
+    // step projects).
+    feature.assign(work.number_of_edges(), 0);
+    constrained.assign(work.number_of_vertices(), 0);
+    for(Edge_index e : work.edges()) feature[std::size_t(e)] = work_feature[e] ? 1 : 0;
+    for(Vertex_index v : work.vertices()) constrained[std::size_t(v)] = work_constrained[v] ? 1 : 0;
+    remove_work_maps();
+    Mesh refined = work;
+    for(std::size_t k = 0; k < levels.size(); ++k) {
+      std::vector<char> f, c;
+      refined = internal::refine_uniformly(refined, feature, constrained, f, c);
+      feature.swap(f);
+      constrained.swap(c);
+    }
+    CGAL::Real_timer timer;
+    timer.start();
+    if(smoothing > 0) {
+      auto rf = refined.template add_property_map<Edge_index, bool>("e:qms_level_feature", false).first;
+      auto rc = refined.template add_property_map<Vertex_index, bool>("v:qms_level_constrained", false).first;
+      for(Edge_index e : refined.edges()) rf[e] = feature[std::size_t(e)] != 0;
+      for(Vertex_index v : refined.vertices()) rc[v] = constrained[std::size_t(v)] != 0;
+      const Smoothing_reference<Point> reference(pm, user_features);
+      smooth_tangentially(refined, reference, parameters::edge_is_feature_map(rf,
+                            CGAL::parameters::vertex_is_constrained_map(rc).number_of_iterations(2 * smoothing)));
+      refined.remove_property_map(rf);
+      refined.remove_property_map(rc);
+    }
+    timer.stop();
+    report.seconds_smoothing += timer.time();
+    // The figures before pm changes: nothing after the copy below can throw but the copy.
+    report.input = compute_quad_mesh_statistics(pm, parameters::edge_is_feature_map(user_features));
+    report.input_q_helices = detect_q_helices(pm).helices.size();
+    report.output = compute_quad_mesh_statistics(refined,
+                      parameters::edge_is_feature_map(internal::Flag_map<Edge_index>{&feature}));
+    report.output_q_helices = detect_q_helices(refined).helices.size();
+    internal::restore_in_place(pm, refined);
+    for(Edge_index e : pm.edges()) put(user_features, e, feature[std::size_t(e)] != 0);
+    report.seconds = total.time();
+    return report;
+  }
 }
 
 } // namespace Quad_mesh_structure

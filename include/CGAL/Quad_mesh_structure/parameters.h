@@ -24,6 +24,7 @@ enum edge_is_frozen_t { edge_is_frozen };
 enum face_loss_weight_t { face_loss_weight };
 enum minimum_number_of_faces_t { minimum_number_of_faces };
 enum number_of_threads_t { number_of_threads };
+enum coarsen_uniform_refinements_t { coarsen_uniform_refinements };
 } // namespace internal_np
 
 /// \ingroup PkgQuadMeshStructureNamedParameters
@@ -94,6 +95,11 @@ CGAL_QMS_NAMED_PARAMETER(minimum_number_of_faces_t, minimum_number_of_faces)
 /// `unsigned int`: threads the optimizer uses for its GP-operator searches and trial
 /// executions; the result does not depend on it. Default: `1`.
 CGAL_QMS_NAMED_PARAMETER(number_of_threads_t, number_of_threads)
+
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// `bool`: the optimizer works on the coarsest mesh a uniform refinement (quads split into
+/// four, as by Catmull-Clark subdivision) refines, and refines the result back. Default: `true`.
+CGAL_QMS_NAMED_PARAMETER(coarsen_uniform_refinements_t, coarsen_uniform_refinements)
 
 #undef CGAL_QMS_NAMED_PARAMETER
 
