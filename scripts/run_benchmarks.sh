@@ -13,8 +13,9 @@
 #   - full optimization of dragon_qex_23157q      <= 10 s    (BM_Optimizer_Dragon_Full)
 #   - base-complex extraction, linear in size     <= 0.5 us per quad (BM_BaseComplex_Dragon/*)
 #   - 1.48M-quad dragon (3 Catmull-Clark levels)  <= 5 min and <= 4 GB peak memory
-#     (BM_Optimizer_Dragon_Full/3 is not registered by default: set QMS_BENCH_HUGE=1, which
-#     also registers the capped runs of the 92,628- and 370,512-quad dragons)
+#     (BM_Optimizer_Dragon_Full/3/2 is not registered by default: set QMS_BENCH_HUGE=1, which
+#     also registers full runs of the 92,628- and 370,512-quad dragons; all three are uniform
+#     refinements, optimized on the mesh they refine)
 set -eu
 
 REPO=$(cd "$(dirname "$0")/.." && pwd)
