@@ -1133,3 +1133,31 @@ TEST(UniformRefinement, SubdividedBotijoMatchesItsCoarseOptimization)
             << " (coarse run: " << rc.output.faces << " / " << rc.output.base_complex.number_of_patches
             << "), Hausdorff " << h << " of the diagonal\n";
 }
+
+// With a boundary: an open cube (one face removed) with a shifted band, subdivided once and
+// twice. The refined result keeps the boundary, the singular valences and the coarse result.
+TEST(UniformRefinement, OpenSubdividedCubeKeepsItsBoundary)
+{
+  Mesh open;
+  QMS::make_quad_cube(4, open, 1);
+  CGAL::Euler::remove_face(halfedge(*open.faces().begin(), open), open);
+  open.collect_garbage();
+  Mesh coarse = open;
+  const Report rc = QMS::optimize_base_complex(coarse);
+  ASSERT_GE(rc.operations, 1u);
+  for(int levels : {1, 2}) {
+    SCOPED_TRACE(levels);
+    Mesh m = catmull_clark(open, levels);
+    const Invariants before(m);
+    const Report r = QMS::optimize_base_complex(m);
+    EXPECT_EQ(before.violations(m), "");
+    EXPECT_EQ(r.refinement_levels, std::size_t(levels));
+    EXPECT_EQ(r.output.boundary_edges, r.input.boundary_edges);
+    EXPECT_EQ(r.output.base_complex.number_of_patches, rc.output.base_complex.number_of_patches);
+    EXPECT_EQ(count_patches(m), rc.output.base_complex.number_of_patches);
+    std::size_t scale = levels == 1 ? 4 : 16;
+    EXPECT_EQ(m.number_of_faces(), scale * coarse.number_of_faces());
+  }
+  std::cout << "  open cube: " << rc.input.base_complex.number_of_patches << " -> "
+            << rc.output.base_complex.number_of_patches << " patches, subdivided alike\n";
+}
