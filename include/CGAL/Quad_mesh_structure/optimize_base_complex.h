@@ -1272,6 +1272,18 @@ private:
 
 namespace internal {
 
+// The optimizer's input check (Invalid_quad_mesh before anything changes), then the garbage
+// collection every later step assumes.
+template <class Point>
+void check_and_collect_garbage(CGAL::Surface_mesh<Point>& pm)
+{
+  const Mesh_check c = check_quad_mesh(pm);
+  if(!c)
+    throw Invalid_quad_mesh(c.defect, "optimize_base_complex: " + c.message);
+  if(pm.has_garbage())
+    pm.collect_garbage();
+}
+
 // optimize_base_complex() on `pm` itself (no coarsening).
 template <class Point, class NamedParameters>
 Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& pm, const NamedParameters& np)
@@ -1284,13 +1296,7 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
 
   CGAL::Real_timer total;
   total.start();
-  {
-    const Mesh_check c = check_quad_mesh(pm);
-    if(!c)
-      throw Invalid_quad_mesh(c.defect, "optimize_base_complex: " + c.message);
-  }
-  if(pm.has_garbage())
-    pm.collect_garbage();
+  check_and_collect_garbage(pm);
 
   const unsigned int smoothing = choose_parameter(get_parameter(np, internal_np::number_of_smoothing_iterations), 2u);
   const std::uint32_t seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
@@ -1653,13 +1659,7 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
   } else {
     CGAL::Real_timer total;
     total.start();
-    {
-      const Mesh_check c = check_quad_mesh(pm);
-      if(!c)
-        throw Invalid_quad_mesh(c.defect, "optimize_base_complex: " + c.message);
-    }
-    if(pm.has_garbage())
-      pm.collect_garbage();
+    internal::check_and_collect_garbage(pm);
     auto user_features = choose_parameter(get_parameter(np, internal_np::edge_is_feature),
                                           CGAL::Constant_property_map<Edge_index, bool>(false));
     auto user_constrained = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),

@@ -9,6 +9,8 @@
 #ifndef CGAL_QUAD_MESH_STRUCTURE_INTERNAL_UNIFORM_REFINEMENT_H
 #define CGAL_QUAD_MESH_STRUCTURE_INTERNAL_UNIFORM_REFINEMENT_H
 
+#include <CGAL/Quad_mesh_structure/singular_vertices.h>
+
 #include <CGAL/Surface_mesh.h>
 
 #include <array>
@@ -47,7 +49,7 @@ bool coarsen_uniform_refinement(const CGAL::Surface_mesh<Point>& fine, const IsF
   const std::size_t nv = fine.number_of_vertices();
   std::vector<unsigned char> label(nv, unknown);
   auto lab = [&](V v) -> unsigned char& { return label[std::size_t(v)]; };
-  auto singular = [&](V v) { return fine.degree(v) != (fine.is_border(v) ? 3u : 4u); };
+  auto singular = [&](V v) { return is_singular_vertex(v, fine); };
   auto other = [](unsigned char l) -> unsigned char { return l == corner ? face_point : l == face_point ? corner : unknown; };
   // Labels the quad of `h` from its labelled corner target(h): the corner and the face point
   // opposite, edge points between. False on a conflict (no refinement).
@@ -178,7 +180,7 @@ CGAL::Surface_mesh<Point> refine_uniformly(const CGAL::Surface_mesh<Point>& coar
     std::vector<V> cs, ms;
     double x = 0, y = 0, z = 0;
     for(H h : CGAL::halfedges_around_face(coarse.halfedge(f), coarse)) {
-      cs.push_back(V(typename Mesh::size_type(std::size_t(coarse.target(h)))));
+      cs.push_back(coarse.target(h)); // fine vertex index = coarse vertex index
       ms.push_back(mid[std::size_t(coarse.edge(coarse.next(h)))]); // after the corner
       const Point& p = coarse.point(coarse.target(h));
       x += p.x(); y += p.y(); z += p.z();
@@ -194,9 +196,8 @@ CGAL::Surface_mesh<Point> refine_uniformly(const CGAL::Surface_mesh<Point>& coar
   for(auto e : coarse.edges())
     if(feature[std::size_t(e)]) {
       const H h = coarse.halfedge(e);
-      const V a(typename Mesh::size_type(std::size_t(coarse.source(h)))), b(typename Mesh::size_type(std::size_t(coarse.target(h))));
-      fine_feature[std::size_t(fine.edge(fine.halfedge(a, mid[std::size_t(e)])))] = 1;
-      fine_feature[std::size_t(fine.edge(fine.halfedge(mid[std::size_t(e)], b)))] = 1;
+      fine_feature[std::size_t(fine.edge(fine.halfedge(coarse.source(h), mid[std::size_t(e)])))] = 1;
+      fine_feature[std::size_t(fine.edge(fine.halfedge(mid[std::size_t(e)], coarse.target(h))))] = 1;
     }
   fine_constrained.assign(fine.number_of_vertices(), 0);
   for(V v : coarse.vertices()) fine_constrained[std::size_t(v)] = constrained[std::size_t(v)];
