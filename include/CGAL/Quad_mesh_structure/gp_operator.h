@@ -174,7 +174,9 @@ public:
   /// The state-machine graph of the mesh.
   const Graph& graph() const { return m_context->smg; }
   /// The state-machine graph with the excluded vertices and blocked transitions of the
-  /// current search filtered out (a `boost::filtered_graph`, no copy).
+  /// current search filtered out (a view on the finder's state, no copy; a BGL
+  /// `BidirectionalGraph` and `VertexListGraph` with the vertex and edge descriptors of
+  /// `State_machine_graph`).
   typename Search::Filtered_graph filtered_graph() const { return m_search->filtered_graph(); }
 
   /// Upper bound on breadth-first searches per `find()` / `close()` (default 64).
