@@ -9,7 +9,8 @@
 // Every per-search record is epoch-stamped: starting a search costs O(1) and a search costs
 // what it visits, whatever the mesh size. What a search reads and writes of a graph vertex
 // (colour, distance, predecessor, exclusion) is one 16-byte record instead of five arrays
-// (on the 92,628-quad dragon: 157 -> 113 ns per vertex reached).
+// (on the 92,628-quad dragon: 157 -> 113 ns per vertex reached), next to the vertex's record
+// for the backward half of a bidirectional search.
 #ifndef CGAL_QUAD_MESH_STRUCTURE_INTERNAL_GP_SEARCH_H
 #define CGAL_QUAD_MESH_STRUCTURE_INTERNAL_GP_SEARCH_H
 
@@ -177,12 +178,18 @@ public:
     std::uint32_t pred = 0;
     std::uint32_t forbid = 0;
   };
-  static constexpr std::uint32_t no_distance = (1u << 29) - 1;
-  // The record of `v` in `records` (the forward m_vs or the backward m_vb), made current
-  // (listed in `reached`) on first touch in this search.
-  Vstate& touch_in(std::vector<Vstate>& records, std::vector<std::size_t>& reached, std::size_t v)
+  // A vertex's forward record and the backward one of bidirectional_cheapest_path() (whose
+  // `forbid` is unused) side by side: the forward half reads the backward distance of every
+  // vertex it reaches, so both records in one 32-byte block cost one cache line, not two.
+  struct Vrecords
   {
-    Vstate& r = records[v];
+    Vstate f, b;
+  };
+  static constexpr std::uint32_t no_distance = (1u << 29) - 1;
+  // The record `r` of `v` (forward or backward), made current (listed in `reached`) on first
+  // touch in this search.
+  Vstate& touch_in(Vstate& r, std::vector<std::size_t>& reached, std::size_t v)
+  {
     if(r.stamp != m_epoch) {
       r.stamp = m_epoch;
       r.dc = (no_distance << 3) | unsigned(boost::white_color);
@@ -190,13 +197,12 @@ public:
     }
     return r;
   }
-  boost::default_color_type color_in(const std::vector<Vstate>& records, std::size_t v) const
+  boost::default_color_type color_in(const Vstate& r) const
   {
-    const Vstate& r = records[v];
     return r.stamp == m_epoch ? boost::default_color_type(r.dc & 7u) : boost::white_color;
   }
-  Vstate& touch(std::size_t v) { return touch_in(m_vs, m_reached, v); }
-  boost::default_color_type color(std::size_t v) const { return color_in(m_vs, v); }
+  Vstate& touch(std::size_t v) { return touch_in(m_vs[v].f, m_reached, v); }
+  boost::default_color_type color(std::size_t v) const { return color_in(m_vs[v].f); }
   void set_color(std::size_t v, boost::default_color_type c)
   {
     Vstate& r = touch(v);
@@ -222,7 +228,7 @@ public:
     typedef value_type reference;
     typedef boost::read_write_property_map_tag category;
     Gp_search* s = nullptr;
-    friend value_type get(const Pred_map& m, std::size_t v) { return m.s->m_vs[v].pred; }
+    friend value_type get(const Pred_map& m, std::size_t v) { return m.s->m_vs[v].f.pred; }
     friend void put(const Pred_map& m, std::size_t v, value_type p) { m.s->touch(v).pred = std::uint32_t(p); }
   };
   // A FIFO over a reused vector whose empty() turns true once the goal is found: the
@@ -264,7 +270,7 @@ public:
     BOOST_CONCEPT_ASSERT((boost::VertexListGraphConcept<Filtered_graph>));
     BOOST_CONCEPT_ASSERT((boost::ReadWritePropertyMapConcept<Color_map, std::size_t>));
     const std::size_t nvert = c.smg.number_of_graph_vertices();
-    m_vs.assign(nvert, Vstate());
+    m_vs.assign(nvert, Vrecords());
     m_back_stamp.assign(nvert, 0);
     m_static_ok.assign(nvert, 0);
     for(std::size_t v = 0; v < nvert; ++v)
@@ -308,7 +314,7 @@ public:
   }
 
   // One load: stamps of earlier calls are below the current epoch, static exclusions above.
-  bool keep_vertex(std::size_t v) const { return m_vs[v].forbid < m_forbid_epoch; }
+  bool keep_vertex(std::size_t v) const { return m_vs[v].f.forbid < m_forbid_epoch; }
 
   // Blocks the transitions that pass through a face the prefix already visited, unless it
   // is the second pass the paper allows (straight, orthogonal to a first straight collapse
@@ -377,7 +383,7 @@ public:
   void new_call()
   {
     if(++m_forbid_epoch >= static_exclusion - shared_window) { // wrapped around: clear once every ~2^32 calls
-      for(Vstate& r : m_vs) r.forbid = 0;
+      for(Vrecords& r : m_vs) r.f.forbid = 0;
       m_forbid_epoch = 1;
       mark_static_exclusions();
       stamp_shared_exclusions();
@@ -386,7 +392,7 @@ public:
     }
   }
   // Never lowers a stamp: static and shared exclusions outlast the call.
-  void forbid(std::size_t v) { if(m_vs[v].forbid < m_forbid_epoch) m_vs[v].forbid = m_forbid_epoch; }
+  void forbid(std::size_t v) { if(m_vs[v].f.forbid < m_forbid_epoch) m_vs[v].f.forbid = m_forbid_epoch; }
 
   // Shared exclusions (GP_operator_finder::forbid_shifts_in_closings()): stamped with an
   // epoch `shared_window` calls ahead, so that they hold for the calls until then without
@@ -396,7 +402,7 @@ public:
     if(!m_shared.empty()) m_forbid_epoch = m_shared_until; // lifts the old ones at the next call
     m_shared = std::move(vs);
     if(m_forbid_epoch >= static_exclusion - 2 * shared_window) { // keep the window below the static stamp
-      for(Vstate& r : m_vs) r.forbid = 0;
+      for(Vrecords& r : m_vs) r.f.forbid = 0;
       m_forbid_epoch = 0;
       mark_static_exclusions();
     }
@@ -404,17 +410,17 @@ public:
   }
   void lift_shared_exclusion(std::size_t v)
   {
-    if(m_shared.empty() || m_vs[v].forbid != m_shared_until) return;
-    m_vs[v].forbid = 0;
+    if(m_shared.empty() || m_vs[v].f.forbid != m_shared_until) return;
+    m_vs[v].f.forbid = 0;
     m_lifted.push_back(v);
   }
   void restore_shared_exclusions()
   {
-    for(std::size_t v : m_lifted) m_vs[v].forbid = m_shared_until;
+    for(std::size_t v : m_lifted) m_vs[v].f.forbid = m_shared_until;
     m_lifted.clear();
   }
   // Excludes `v` from every later search (as the static exclusions).
-  void exclude(std::size_t v) { m_static_ok[v] = 0; m_vs[v].forbid = static_exclusion; }
+  void exclude(std::size_t v) { m_static_ok[v] = 0; m_vs[v].f.forbid = static_exclusion; }
 
   // The faces visited by the prefix v_0..v_k: visit i is the transition v_i -> v_{i+1}
   // through face(opposite(h_i)).
@@ -493,7 +499,7 @@ public:
   // reaches instead of an initialisation over the whole graph; reached vertices are listed.
   double distance(std::size_t v) const
   {
-    return m_vs[v].stamp == m_epoch ? m_dist[v] : (std::numeric_limits<double>::max)();
+    return m_vs[v].f.stamp == m_epoch ? m_dist[v] : (std::numeric_limits<double>::max)();
   }
   struct Dist_map
   {
@@ -545,9 +551,9 @@ public:
   bool reconstruct(std::size_t src, std::size_t last, std::vector<std::size_t>& path) const
   {
     path.clear();
-    for(std::size_t v = last; v != src; v = m_vs[v].pred) {
+    for(std::size_t v = last; v != src; v = m_vs[v].f.pred) {
       path.push_back(v);
-      if(path.size() > m_reached.size() || m_vs[v].pred == v) return false; // corrupt chain: cannot happen
+      if(path.size() > m_reached.size() || m_vs[v].f.pred == v) return false; // corrupt chain: cannot happen
     }
     path.push_back(src);
     std::reverse(path.begin(), path.end());
@@ -561,7 +567,7 @@ public:
   // entry it leaves behind is skipped when met.
   unsigned idistance(std::size_t v) const
   {
-    const Vstate& r = m_vs[v];
+    const Vstate& r = m_vs[v].f;
     return r.stamp == m_epoch ? (r.dc >> 3) : no_distance;
   }
   void set_idistance(std::size_t v, unsigned d)
@@ -706,7 +712,7 @@ public:
     void tree_edge(const E& e, const G&) const
     {
       s->set_idistance(e.target, du + s->step_weight(e.target));
-      s->m_vs[e.target].pred = std::uint32_t(e.source);
+      s->m_vs[e.target].f.pred = std::uint32_t(e.source);
     }
     template <class E, class G>
     void gray_target(const E& e, const G&) const
@@ -714,7 +720,7 @@ public:
       const unsigned d = du + s->step_weight(e.target);
       if(d < s->idistance(e.target)) {
         s->set_idistance(e.target, d);
-        s->m_vs[e.target].pred = std::uint32_t(e.source);
+        s->m_vs[e.target].f.pred = std::uint32_t(e.source);
         q->push(e.target);
       }
     }
@@ -745,7 +751,7 @@ public:
     Color_map cm;
     cm.s = this;
     set_idistance(src, 0u);
-    m_vs[src].pred = std::uint32_t(src);
+    m_vs[src].f.pred = std::uint32_t(src);
     const Filtered_graph fg = filtered_graph();
     boost::breadth_first_visit(fg, src, Q, vis, cm);
     m_last_visited = m_reached.size();
@@ -763,10 +769,10 @@ public:
   //
   // Backward records: B(v) is the cost of the way on from v to the goal (the weights of the
   // vertices after v), `pred` the next vertex towards the goal.
-  Vstate& touch_b(std::size_t v) { return touch_in(m_vb, m_reached_b, v); }
+  Vstate& touch_b(std::size_t v) { return touch_in(m_vs[v].b, m_reached_b, v); }
   unsigned bdistance(std::size_t v) const
   {
-    const Vstate& r = m_vb[v];
+    const Vstate& r = m_vs[v].b;
     return r.stamp == m_epoch ? (r.dc >> 3) : no_distance;
   }
   void set_bdistance(std::size_t v, unsigned d)
@@ -784,7 +790,7 @@ public:
     friend value_type get(const Color_map_b& m, std::size_t v) { return m.s->color_b(v); }
     friend void put(const Color_map_b& m, std::size_t v, value_type c) { m.s->set_color_b(v, c); }
   };
-  boost::default_color_type color_b(std::size_t v) const { return color_in(m_vb, v); }
+  boost::default_color_type color_b(std::size_t v) const { return color_in(m_vs[v].b); }
   void set_color_b(std::size_t v, boost::default_color_type c)
   {
     Vstate& r = touch_b(v);
@@ -867,7 +873,7 @@ public:
     void tree_edge(const E& e, const G&) const
     {
       s->set_idistance(e.target, du + s->step_weight(e.target));
-      s->m_vs[e.target].pred = std::uint32_t(e.source);
+      s->m_vs[e.target].f.pred = std::uint32_t(e.source);
     }
     template <class E, class G>
     void gray_target(const E& e, const G&) const
@@ -875,7 +881,7 @@ public:
       const unsigned d = du + s->step_weight(e.target);
       if(d < s->idistance(e.target)) {
         s->set_idistance(e.target, d);
-        s->m_vs[e.target].pred = std::uint32_t(e.source);
+        s->m_vs[e.target].f.pred = std::uint32_t(e.source);
         q->push(e.target);
       }
     }
@@ -908,7 +914,7 @@ public:
     {
       const std::size_t p = boost::target(e, g);
       s->set_bdistance(p, bw);
-      s->m_vb[p].pred = std::uint32_t(boost::source(e, g));
+      s->m_vs[p].b.pred = std::uint32_t(boost::source(e, g));
     }
     template <class E, class G>
     void gray_target(const E& e, const G& g) const
@@ -916,7 +922,7 @@ public:
       const std::size_t p = boost::target(e, g);
       if(bw < s->bdistance(p)) {
         s->set_bdistance(p, bw);
-        s->m_vb[p].pred = std::uint32_t(boost::source(e, g));
+        s->m_vs[p].b.pred = std::uint32_t(boost::source(e, g));
         q->push(p);
       }
     }
@@ -930,7 +936,6 @@ public:
   {
     new_search_epoch();
     m_reached_b.clear();
-    if(m_vb.size() != m_vs.size()) m_vb.assign(m_vs.size(), Vstate());
     std::size_t ring = 1;
     while(ring < m_icost + 3) ring *= 2;
     m_buckets.resize(ring);
@@ -963,9 +968,9 @@ public:
     Color_map_b cmb;
     cmb.s = this;
     set_idistance(src, 0u);
-    m_vs[src].pred = std::uint32_t(src);
+    m_vs[src].f.pred = std::uint32_t(src);
     set_bdistance(goal, 0u);
-    m_vb[goal].pred = std::uint32_t(goal);
+    m_vs[goal].b.pred = std::uint32_t(goal);
     const Filtered_graph fg = filtered_graph();
     const Filtered_graph bg = filtered_graph(src);
     const auto rg = boost::make_reverse_graph(bg);
@@ -993,9 +998,9 @@ public:
     m_last_visited = m_reached.size() + m_reached_b.size();
     if(meet.forward == gp_npos) return false;
     if(!reconstruct(src, meet.forward, path)) return false;
-    for(std::size_t v = meet.backward; v != goal; v = m_vb[v].pred) {
+    for(std::size_t v = meet.backward; v != goal; v = m_vs[v].b.pred) {
       path.push_back(v);
-      if(path.size() > m_reached.size() + m_reached_b.size() || m_vb[v].pred == v) return false; // cannot happen
+      if(path.size() > m_reached.size() + m_reached_b.size() || m_vs[v].b.pred == v) return false; // cannot happen
     }
     return true;
   }
@@ -1082,7 +1087,7 @@ public:
         if(e.target == goal) { m_last_visited = m_queue.size(); return reconstruct(src, u, path); }
         if(color(e.target) != boost::white_color) continue;
         set_color(e.target, boost::gray_color);
-        m_vs[e.target].pred = std::uint32_t(u);
+        m_vs[e.target].f.pred = std::uint32_t(u);
         m_queue.push_back(e.target);
       }
     }
@@ -1141,17 +1146,17 @@ private:
   {
     m_shared_until = m_forbid_epoch + shared_window;
     for(std::size_t v : m_shared)
-      if(m_vs[v].forbid != static_exclusion) m_vs[v].forbid = m_shared_until;
+      if(m_vs[v].f.forbid != static_exclusion) m_vs[v].f.forbid = m_shared_until;
   }
   void mark_static_exclusions()
   {
     for(std::size_t v = 0; v < m_static_ok.size(); ++v)
-      if(!m_static_ok[v]) m_vs[v].forbid = static_exclusion;
+      if(!m_static_ok[v]) m_vs[v].f.forbid = static_exclusion;
   }
   void new_search_epoch()
   {
     if(++m_epoch == 0) { // wrapped around: clear once every 2^32 searches
-      for(Vstate& r : m_vs) r.stamp = 0;
+      for(Vrecords& r : m_vs) r.f.stamp = r.b.stamp = 0;
       m_epoch = 1;
     }
     m_reached.clear();
@@ -1159,8 +1164,7 @@ private:
 
 public:
   // Read by the property maps' free get/put (friends of those maps, not of this class).
-  std::vector<Vstate> m_vs;
-  std::vector<Vstate> m_vb; // backward records of bidirectional_cheapest_path()
+  std::vector<Vrecords> m_vs;
 
 private:
   const Context& m_c;
