@@ -21,6 +21,7 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 
 #include <functional>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -222,6 +223,7 @@ public:
   void forbid_shifts_in_closings(const HalfedgeRange& hs)
   {
     std::vector<std::size_t> vs;
+    vs.reserve(2 * std::size_t(std::distance(std::begin(hs), std::end(hs))));
     for(halfedge_descriptor h : hs) {
       vs.push_back(graph().vertex(h, Atomic_operation::shift_left));
       vs.push_back(graph().vertex(h, Atomic_operation::shift_right));

@@ -295,7 +295,7 @@ public:
   // by `finder`, with pitch-0 loops and the helices of two or more windings outside the
   // bundle protected.
   // `without` counts the costs for which no column gave an operator; `protection`, if
-  // given, receives the protected halfedges outside the loops' (sorted, see pooled_round()).
+  // given, receives the protected halfedges outside the loops' (unsorted, see pooled_round()).
   // Touches nothing but
   // `finder` (and the mesh it was built on, `m`, which it restores): the optimizer runs it
   // on several threads, each with its own copy of the mesh.
@@ -309,11 +309,11 @@ public:
     std::vector<char> region, protect;
     std::vector<std::size_t> added;
     bundle_and_protection(m, lines, helices, helix, protected_loops, region, protect, &added);
-    if(protection) sorted_protection(added, *protection);
     // The protected halfedges as a list; the loops' ones are excluded in `finder` already
     // (configure()).
-    std::vector<Halfedge_index> protect_list;
-    for(std::size_t i : added) protect_list.push_back(Halfedge_index(typename Mesh::size_type(i)));
+    std::vector<Halfedge_index> protect_list(added.size()); // (sized at once: ~8,000 on fertility)
+    for(std::size_t k = 0; k < added.size(); ++k) protect_list[k] = Halfedge_index(typename Mesh::size_type(added[k]));
+    if(protection) *protection = std::move(added);
     std::vector<std::vector<Helix_correction<Mesh> > > per_cost;
     internal::q_helix_corrections_for_costs(finder, m, helix, region, protect, columns, seed, costs, per_cost,
                                             &protect_list);
@@ -325,12 +325,11 @@ public:
     }
     return out;
   }
-  // `list` sorted, without repetitions, into `out`.
-  static void sorted_protection(const std::vector<std::size_t>& list, std::vector<std::size_t>& out)
+  // Sorts `list` and removes its repetitions.
+  static void sorted_protection(std::vector<std::size_t>& list)
   {
-    out = list;
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
   }
 
   // The collapse costs every column is closed with.
@@ -729,22 +728,30 @@ public:
       return (std::max)(std::size_t(1), wanted);
     };
 
-    // Protection lists, by helix: from the helix's search this round, or computed when one of
-    // its entries is evaluated (protect_all()).
+    // Protection lists, by helix: from the helix's search this round (unsorted), or computed
+    // when one of its entries found earlier is evaluated (protect_all(), which sorts them).
+    // The entries a search found this round need none: that search never shifted those
+    // halfedges. (Sorting every list was 2.6 % of fertility's instructions.)
+    enum : char { no_list = 0, unsorted_list = 1, sorted_list = 2 };
     std::vector<std::vector<std::size_t> > protection(helices.size());
-    std::vector<char> has_protection(helices.size(), 0);
-    // The protections of the helices `his` (read-only on `m`, so on several threads: serial,
-    // they were 8 % of fertility's time).
+    std::vector<char> has_protection(helices.size(), no_list);
+    // The sorted protections of the helices `his` (read-only on `m`, so on several threads:
+    // serial, they were 8 % of fertility's time).
     auto protect_all = [&](const std::vector<std::size_t>& his) {
-      std::vector<std::size_t> todo;
+      std::vector<std::pair<std::size_t, bool> > todo; // (helix, whether its list is to be computed)
       for(std::size_t hi : his)
-        if(!has_protection[hi]) { has_protection[hi] = 1; todo.push_back(hi); }
+        if(has_protection[hi] != sorted_list) {
+          todo.emplace_back(hi, has_protection[hi] == no_list);
+          has_protection[hi] = sorted_list;
+        }
       internal::run_parallel_tasks(todo.size(), settings_.threads, [&](std::size_t k, std::size_t) {
-        const std::size_t hi = todo[k];
-        std::vector<char> region, protect_flags;
-        std::vector<std::size_t> list;
-        bundle_and_protection(m, lines, helices, helices[hi], protected_loops, region, protect_flags, &list);
-        sorted_protection(list, protection[hi]);
+        const std::size_t hi = todo[k].first;
+        if(todo[k].second) {
+          std::vector<char> region, protect_flags;
+          bundle_and_protection(m, lines, helices, helices[hi], protected_loops, region, protect_flags,
+                                &protection[hi]);
+        }
+        sorted_protection(protection[hi]);
       });
     };
 
@@ -787,8 +794,8 @@ public:
         const std::size_t i = begin + k;
         const std::size_t r = queued[i].record;
         const Helix& helix = helices[records_[r].current];
-        if(!has_protection[records_[r].current]) {
-          has_protection[records_[r].current] = 1;
+        if(has_protection[records_[r].current] == no_list) {
+          has_protection[records_[r].current] = unsorted_list;
           protection[records_[r].current] = std::move(protections[k]);
         }
         visitor_.on_helix_selected(helix);
@@ -858,11 +865,12 @@ public:
     // Lazy selection (below). Protections are those of the current helices: the loops' (one
     // mask) and, per helix, a list of the sides of the wound helices outside its bundle. (A
     // mask per helix is 2652 x 370 KB, about 1 GB, on the 92,628-quad dragon.)
-    // Re-evaluates `p` on the current mesh (in `lane`; its protection computed already).
+    // Re-evaluates `p` on the current mesh (in `lane`; its protection sorted already unless
+    // this round's search found it).
     auto refresh_on = [&](Pooled& p, std::size_t lane, std::size_t& evaluations) {
       const std::size_t hi = records_[p.helix].current;
       p.evaluated_at = operations;
-      p.alive = !shifts_protected(p.e.op, protected_loops, protection[hi]) &&
+      p.alive = (p.counted_at == operations || !shifts_protected(p.e.op, protected_loops, protection[hi])) &&
                 lane_mesh(lane).number_of_faces() >= settings_.minimum_faces + p.e.op.predicted_removed_faces;
       if(p.alive && p.counted_at == operations) { // counted by its search, on this state
         ++evaluations;
@@ -881,7 +889,8 @@ public:
       CGAL::Real_timer evaluation_timer;
       evaluation_timer.start();
       std::vector<std::size_t> his;
-      for(std::size_t i : todo) his.push_back(records_[pool_[i].helix].current);
+      for(std::size_t i : todo)
+        if(pool_[i].counted_at != operations) his.push_back(records_[pool_[i].helix].current);
       protect_all(his);
       const std::size_t n_lanes = prepare_lanes(todo.size());
       std::vector<std::size_t> evaluations(n_lanes, 0);

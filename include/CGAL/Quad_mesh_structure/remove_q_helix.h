@@ -165,6 +165,7 @@ void q_helix_corrections_for_costs(GP_operator_finder<FaceGraph, VertexPointMap>
   // 11 % of the optimizer's time). Sorting this list and building each column's forbidden
   // steps from it were 13 % of fertility's time.
   std::vector<halfedge_descriptor> never_shifted;
+  never_shifted.reserve(4 * helix.dual_halfedges.size() + (protected_list ? protected_list->size() : 0));
   for(auto h : helix.dual_halfedges)
     for(auto s : {next(h, g), prev(h, g)}) {
       never_shifted.push_back(s);
