@@ -639,6 +639,25 @@ public:
     return m_fd[F];
   }
 
+  // A bucket of the bucket queues: (vertex, distance when pushed) entries in a vector used
+  // up to `n`, so that a push is inline (std::vector::emplace_back was an out-of-line call
+  // per push, 2.5 % of fertility's instructions).
+  struct Bucket
+  {
+    typedef std::pair<std::uint32_t, std::uint32_t> Entry;
+    std::vector<Entry> v;
+    std::size_t n = 0;
+    void push(std::uint32_t vertex, std::uint32_t d)
+    {
+      if(n == v.size()) v.resize(2 * n + 16);
+      v[n++] = Entry(vertex, d);
+    }
+    bool empty() const { return n == 0; }
+    const Entry& back() const { return v[n - 1]; }
+    void pop_back() { --n; }
+    void clear() { n = 0; }
+  };
+
   // Buckets by g + lower bound (A*; without the bound, Dial's Dijkstra). With a consistent
   // bound the keys popped never decrease and a step raises the key by at most its weight
   // + 1, so icost + 3 buckets in a ring hold every live entry.
@@ -653,13 +672,13 @@ public:
     mutable bool settled = false;  // the back of bucket(current) is live (no push since)
     // A ring of a power of two buckets: a mask instead of a division per access (the
     // division was the hottest instruction of the search).
-    std::vector<std::pair<std::uint32_t, std::uint32_t> >& bucket(unsigned d) const { return s->m_buckets[d & s->m_bucket_mask]; }
+    Bucket& bucket(unsigned d) const { return s->m_buckets[d & s->m_bucket_mask]; }
     void push(std::size_t v)
     {
       const unsigned d = s->idistance(v);
       const unsigned lb = s->m_astar ? s->lower_bound_to_goal(v) : 0u;
       if(lb == no_distance) return; // the goal's face is out of reach
-      bucket(d + lb).emplace_back(std::uint32_t(v), d);
+      bucket(d + lb).push(std::uint32_t(v), d);
       ++count;
       settled = false;
     }
@@ -806,7 +825,7 @@ public:
     bool backward = false;
     std::size_t end = gp_npos;  // the other direction's start: reached, never expanded ...
     std::size_t root = gp_npos; // ... unless it is this direction's own (a cycle: src == goal)
-    std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t> > >* buckets = nullptr;
+    std::vector<Bucket>* buckets = nullptr;
     unsigned mask = 0;
     const bool* done = nullptr;
     unsigned limit = 0;
@@ -814,11 +833,11 @@ public:
     mutable std::size_t count = 0;
     mutable bool settled = false;
     unsigned dist(std::size_t v) const { return backward ? s->bdistance(v) : s->idistance(v); }
-    std::vector<std::pair<std::uint32_t, std::uint32_t> >& bucket(unsigned d) const { return (*buckets)[d & mask]; }
+    Bucket& bucket(unsigned d) const { return (*buckets)[d & mask]; }
     void push(std::size_t v)
     {
       if(v == end && v != root) return;
-      bucket(dist(v)).emplace_back(std::uint32_t(v), dist(v));
+      bucket(dist(v)).push(std::uint32_t(v), dist(v));
       ++count;
       settled = false;
     }
@@ -1177,9 +1196,9 @@ private:
   // bidirectional_cheapest_path(): the backward records and what they reached
   bool m_bidirectional = false;
   std::vector<std::size_t> m_reached_b;
-  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t> > > m_buckets_b;
+  std::vector<Bucket> m_buckets_b;
   unsigned m_icost = 0;
-  std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t> > > m_buckets;
+  std::vector<Bucket> m_buckets;
   unsigned m_bucket_mask = 0;
   std::vector<std::uint8_t> m_static_ok;
   std::vector<unsigned> m_fv_stamp, m_pe_stamp;
