@@ -201,7 +201,8 @@ public:
   /// Makes the cost-weighted searches of `set_collapse_cost()` (bucket queue, integral cost)
   /// that are not goal-directed bidirectional: Dijkstra's algorithm from both ends at once
   /// (for a cycle, `find()`, from the start forwards and backwards), the backward half a
-  /// `boost::breadth_first_visit` over `boost::reverse_graph` of the same filtered graph.
+  /// `boost::breadth_first_visit` over `boost::reverse_graph` of the same filtered graph
+  /// (`filtered_graph()`).
   /// The paths cost the same; ties may go another way; it reaches fewer vertices (default
   /// `false`).
   void set_bidirectional(bool b) { m_search->set_bidirectional(b); }
