@@ -533,14 +533,10 @@ public:
     return x ^ (x >> 31);
   }
   static std::uint64_t helix_hash_seed(std::size_t n) { return std::uint64_t(n) * 0x9e3779b97f4a7c15ull; }
-  // Whether `a` and `b` (no repeats) hold the same uids. Both are rotated to start at their
-  // least uid (match_helices()), so one loop read the same way is equal as a sequence: the
-  // comparison by stamps (random accesses over all uids, most of match_helices()' time on
-  // dragon) is left for the other orders.
+  // Whether `a` and `b` (no repeats) hold the same uids.
   bool same_uids(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b)
   {
     if(a.size() != b.size()) return false;
-    if(a == b) return true;
     if(++match_epoch_ == 0) { std::fill(match_stamp_.begin(), match_stamp_.end(), 0u); match_epoch_ = 1; }
     for(std::uint32_t h : a) {
       if(h >= match_stamp_.size()) match_stamp_.resize(std::size_t(h) + 1, 0u);
@@ -602,8 +598,6 @@ public:
         helix_uids[i].push_back(u);
         sum += uid_hash(u);
       }
-      std::rotate(helix_uids[i].begin(), std::min_element(helix_uids[i].begin(), helix_uids[i].end()),
-                  helix_uids[i].end()); // (see same_uids())
       helix_hashes[i] = sum;
     }
     std::vector<std::size_t> unmatched;
