@@ -6,9 +6,8 @@
 // 3 * halfedge_index(h) + state. Out-edges and in-edges are computed on the fly from the
 // automaton and two tables per halfedge (the continuation and the predecessor for each turn),
 // so a breadth-first search pays only for what it visits, and boost::reverse_graph searches
-// backwards (a BidirectionalGraph). Removed vertices and blocked transitions are left out by
-// an adapter that models the same concepts (boost::filtered_graph would do; the GP-operator
-// search has its own, internal::Search_graph, which tests a vertex's edges together).
+// backwards (a BidirectionalGraph). Removed vertices and blocked transitions are expressed
+// with boost::filtered_graph.
 #ifndef CGAL_QUAD_MESH_STRUCTURE_STATE_MACHINE_GRAPH_H
 #define CGAL_QUAD_MESH_STRUCTURE_STATE_MACHINE_GRAPH_H
 
@@ -130,7 +129,7 @@ public:
   typedef typename CGAL::GetInitializedHalfedgeIndexMap<FaceGraph>::const_type Halfedge_index_map;
 
   /// Out-edge iterator: enumerates the automaton transitions of the source state. The edge
-  /// is computed once per position and cached, since filter iterators (`boost::filtered_graph`)
+  /// is computed once per position and cached, since filter iterators (filtered_graph)
   /// dereference every position twice.
   class Out_edge_iterator
     : public boost::iterator_facade<Out_edge_iterator, State_machine_edge,
@@ -384,8 +383,8 @@ public:
   typedef std::size_t degree_size_type;
   typedef std::size_t vertices_size_type;
   typedef typename G::In_edge_iterator in_edge_iterator;
-  // Not a model of EdgeListGraph: this typedef exists only because boost::filtered_graph and
-  // boost::reverse_graph name it unconditionally.
+  // Not a model of EdgeListGraph: this typedef exists only because boost::filtered_graph
+  // names it unconditionally.
   typedef out_edge_iterator edge_iterator;
   typedef std::size_t edges_size_type;
 

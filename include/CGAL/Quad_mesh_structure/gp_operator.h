@@ -175,9 +175,7 @@ public:
   /// The state-machine graph of the mesh.
   const Graph& graph() const { return m_context->smg; }
   /// The state-machine graph with the excluded vertices and blocked transitions of the
-  /// current search filtered out (a view on the finder's state, no copy; a BGL
-  /// `BidirectionalGraph` and `VertexListGraph` with the vertex and edge descriptors of
-  /// `State_machine_graph`).
+  /// current search filtered out (a `boost::filtered_graph`, no copy).
   typename Search::Filtered_graph filtered_graph() const { return m_search->filtered_graph(); }
 
   /// Upper bound on breadth-first searches per `find()` / `close()` (default 64).
@@ -201,8 +199,7 @@ public:
   /// Makes the cost-weighted searches of `set_collapse_cost()` (bucket queue, integral cost)
   /// that are not goal-directed bidirectional: Dijkstra's algorithm from both ends at once
   /// (for a cycle, `find()`, from the start forwards and backwards), the backward half a
-  /// `boost::breadth_first_visit` over `boost::reverse_graph` of the same filtered graph
-  /// (`filtered_graph()`).
+  /// `boost::breadth_first_visit` over `boost::reverse_graph` of the same filtered graph.
   /// The paths cost the same; ties may go another way; it reaches fewer vertices (default
   /// `false`).
   void set_bidirectional(bool b) { m_search->set_bidirectional(b); }

@@ -1,7 +1,6 @@
-// Breadth-first search in the state-machine graph (boost::breadth_first_visit on
-// Search_graph, the graph as one search sees it), a hand-rolled BFS over the same view for
-// comparison, and the post-evaluation of a cycle (the paper's face-visit rule with its two
-// exceptions).
+// Breadth-first search in the state-machine graph (boost::breadth_first_visit on a
+// boost::filtered_graph), a hand-rolled BFS over the same filtered graph for comparison,
+// and the post-evaluation of a cycle (the paper's face-visit rule with its two exceptions).
 //
 // Cost-weighted searches may run from both ends at once (bidirectional_cheapest_path(), the
 // backward half over boost::reverse_graph; a cycle's ends are its start).
@@ -21,9 +20,9 @@
 #include <boost/graph/breadth_first_search.hpp>
 #include <boost/graph/dijkstra_shortest_paths_no_color_map.hpp>
 #include <boost/property_map/property_map.hpp>
+#include <limits>
+#include <boost/graph/filtered_graph.hpp>
 #include <boost/graph/reverse_graph.hpp>
-#include <boost/iterator/counting_iterator.hpp>
-#include <boost/iterator/iterator_facade.hpp>
 #include <boost/graph/graph_concepts.hpp>
 #include <boost/property_map/property_map.hpp>
 
@@ -38,123 +37,6 @@ namespace internal {
 constexpr std::uint32_t gp_npos32 = (std::numeric_limits<std::uint32_t>::max)();
 constexpr std::size_t gp_npos = (std::numeric_limits<std::size_t>::max)();
 
-// The state-machine graph as the current search of a Gp_search sees it: the view
-// boost::filtered_graph would give with Gp_search::keep_vertex() and keep_transition(), an
-// IncidenceGraph, BidirectionalGraph and VertexListGraph searched with BGL's algorithms (and,
-// backwards, through boost::reverse_graph). Its own adapter because the transitions out of a
-// vertex all enter one face, so Gp_search::kept_out_edges() decides the face rule once per
-// vertex, and each vertex's kept edges are computed once, into its iterator: filtered_graph
-// tested and built them edge by edge through two layers of iterators. `allowed` is a vertex
-// kept even if excluded (the backward half of a bidirectional search must reach the forward
-// half's source, a prefix vertex).
-template <class Search>
-class Search_graph
-{
-public:
-  // The kept edges of one vertex (at most three: the automaton's transitions), held by the
-  // iterator. Iterators compare by position: only those of one range are comparable.
-  class Edge_iterator
-    : public boost::iterator_facade<Edge_iterator, State_machine_edge, std::forward_iterator_tag,
-                                    const State_machine_edge&>
-  {
-  public:
-    Edge_iterator() = default;
-
-  private:
-    friend class boost::iterator_core_access;
-    friend class Search_graph;
-    const State_machine_edge& dereference() const { return m_edges[m_k]; }
-    bool equal(const Edge_iterator& o) const { return m_k == o.m_k; }
-    void increment() { ++m_k; }
-
-    State_machine_edge m_edges[3];
-    unsigned char m_k = 0;
-  };
-
-  Search_graph(const Search& s, std::size_t allowed) : m_s(&s), m_allowed(allowed) {}
-
-  std::pair<Edge_iterator, Edge_iterator> out_edges(std::size_t u) const
-  {
-    std::pair<Edge_iterator, Edge_iterator> r;
-    r.second.m_k = (unsigned char)(m_s->kept_out_edges(u, r.first.m_edges));
-    return r;
-  }
-  std::pair<Edge_iterator, Edge_iterator> in_edges(std::size_t w) const
-  {
-    std::pair<Edge_iterator, Edge_iterator> r;
-    r.second.m_k = (unsigned char)(m_s->kept_in_edges(w, m_allowed, r.first.m_edges));
-    return r;
-  }
-  std::size_t out_degree(std::size_t u) const { State_machine_edge e[3]; return m_s->kept_out_edges(u, e); }
-  std::size_t in_degree(std::size_t w) const { State_machine_edge e[3]; return m_s->kept_in_edges(w, m_allowed, e); }
-  std::size_t number_of_vertices() const { return m_s->graph().number_of_graph_vertices(); }
-
-private:
-  const Search* m_s;
-  std::size_t m_allowed;
-};
-
-template <class Search>
-std::pair<typename Search_graph<Search>::Edge_iterator, typename Search_graph<Search>::Edge_iterator>
-out_edges(std::size_t u, const Search_graph<Search>& g) { return g.out_edges(u); }
-template <class Search>
-std::pair<typename Search_graph<Search>::Edge_iterator, typename Search_graph<Search>::Edge_iterator>
-in_edges(std::size_t w, const Search_graph<Search>& g) { return g.in_edges(w); }
-template <class Search>
-std::size_t out_degree(std::size_t u, const Search_graph<Search>& g) { return g.out_degree(u); }
-template <class Search>
-std::size_t in_degree(std::size_t w, const Search_graph<Search>& g) { return g.in_degree(w); }
-template <class Search>
-std::size_t degree(std::size_t v, const Search_graph<Search>& g) { return g.in_degree(v) + g.out_degree(v); }
-template <class Search>
-std::size_t source(const State_machine_edge& e, const Search_graph<Search>&) { return e.source; }
-template <class Search>
-std::size_t target(const State_machine_edge& e, const Search_graph<Search>&) { return e.target; }
-template <class Search>
-std::size_t num_vertices(const Search_graph<Search>& g) { return g.number_of_vertices(); }
-template <class Search>
-std::pair<boost::counting_iterator<std::size_t>, boost::counting_iterator<std::size_t> >
-vertices(const Search_graph<Search>& g)
-{
-  return std::make_pair(boost::counting_iterator<std::size_t>(0),
-                        boost::counting_iterator<std::size_t>(g.number_of_vertices()));
-}
-
-} // namespace internal
-} // namespace Quad_mesh_structure
-} // namespace CGAL
-
-namespace boost {
-template <class Search>
-struct graph_traits<CGAL::Quad_mesh_structure::internal::Search_graph<Search> >
-{
-  struct traversal_category : public virtual boost::bidirectional_graph_tag,
-                              public virtual boost::vertex_list_graph_tag
-  {};
-  typedef std::size_t vertex_descriptor;
-  typedef CGAL::Quad_mesh_structure::State_machine_edge edge_descriptor;
-  typedef boost::directed_tag directed_category;
-  typedef boost::allow_parallel_edge_tag edge_parallel_category;
-  typedef typename CGAL::Quad_mesh_structure::internal::Search_graph<Search>::Edge_iterator out_edge_iterator;
-  typedef out_edge_iterator in_edge_iterator;
-  typedef boost::counting_iterator<std::size_t> vertex_iterator;
-  typedef std::size_t degree_size_type;
-  typedef std::size_t vertices_size_type;
-  // Not an EdgeListGraph: boost::reverse_graph names these unconditionally.
-  typedef out_edge_iterator edge_iterator;
-  typedef std::size_t edges_size_type;
-  static vertex_descriptor null_vertex() { return (std::numeric_limits<std::size_t>::max)(); }
-};
-template <class Search>
-struct graph_traits<const CGAL::Quad_mesh_structure::internal::Search_graph<Search> >
-  : public graph_traits<CGAL::Quad_mesh_structure::internal::Search_graph<Search> >
-{};
-} // namespace boost
-
-namespace CGAL {
-namespace Quad_mesh_structure {
-namespace internal {
-
 template <class FaceGraph, class VertexPointMap>
 class Gp_search
 {
@@ -165,8 +47,23 @@ public:
   typedef typename GT::halfedge_descriptor halfedge_descriptor;
   typedef typename GT::face_descriptor face_descriptor;
 
-  // The graph as the current search sees it (see Search_graph).
-  typedef Search_graph<Gp_search> Filtered_graph;
+  // ---- filtered_graph predicates: small handles on the search state. (An own adapter that
+  // tested a vertex's out-edges together, since they all enter one face, executed 9 % fewer
+  // instructions on fertility but ran 8 % slower: filtered_graph's iterators inline whole.)
+  struct Keep_vertex
+  {
+    const Gp_search* s = nullptr;
+    // The backward half of a bidirectional search must enter its goal, the forward half's
+    // source, which is excluded (a prefix vertex).
+    std::size_t allowed = gp_npos;
+    bool operator()(std::size_t v) const { return v == allowed || s->keep_vertex(v); }
+  };
+  struct Keep_transition
+  {
+    const Gp_search* s = nullptr;
+    bool operator()(const State_machine_edge& e) const { return s->keep_transition(e); }
+  };
+  typedef boost::filtered_graph<Graph, Keep_transition, Keep_vertex> Filtered_graph;
 
   // ---- Per-vertex search record. `stamp` tells whether the other search fields belong to
   // the current search (m_epoch); `dc` packs distance << 3 | colour (boost's colours fit in
@@ -266,8 +163,7 @@ public:
   {
     BOOST_CONCEPT_ASSERT((boost::IncidenceGraphConcept<Graph>));
     BOOST_CONCEPT_ASSERT((boost::VertexListGraphConcept<Graph>));
-    BOOST_CONCEPT_ASSERT((boost::BidirectionalGraphConcept<Filtered_graph>));
-    BOOST_CONCEPT_ASSERT((boost::VertexListGraphConcept<Filtered_graph>));
+    BOOST_CONCEPT_ASSERT((boost::IncidenceGraphConcept<Filtered_graph>));
     BOOST_CONCEPT_ASSERT((boost::ReadWritePropertyMapConcept<Color_map, std::size_t>));
     const std::size_t nvert = c.smg.number_of_graph_vertices();
     m_vs.assign(nvert, Vrecords());
@@ -289,7 +185,10 @@ public:
   }
 
   const Graph& graph() const { return m_c.smg; }
-  Filtered_graph filtered_graph(std::size_t allowed = gp_npos) const { return Filtered_graph(*this, allowed); }
+  Filtered_graph filtered_graph(std::size_t allowed = gp_npos) const
+  {
+    return Filtered_graph(m_c.smg, Keep_transition{this}, Keep_vertex{this, allowed});
+  }
 
   // Static exclusions (Section 2.3, "Feature and singularity preservation").
   bool statically_allowed(std::size_t v) const
@@ -327,49 +226,6 @@ public:
     if(m_fv_count[F] >= 2 || m_fv_entry[F] == gp_npos32) return false;
     if(e.turn != Turn::straight || Graph::operation(e.source) != Graph::operation(e.target)) return false;
     return orthogonal(opposite(m_c.smg.dual_halfedge(e.source), *m_c.g), m_fv_entry[F]);
-  }
-
-  // The out-edges of `u` that keep_transition() and keep_vertex() keep, in `out` (the order
-  // of State_machine_graph::out_edges()); returns their number. They all enter one face, so
-  // its rule is looked up once: the start face only for the goal, a face the prefix did not
-  // visit for any transition, a visited one edge by edge (rare).
-  std::size_t kept_out_edges(std::size_t u, State_machine_edge out[3]) const
-  {
-    const Graph& G = m_c.smg;
-    const int d = int(G.out_degree(u));
-    if(d == 0) return 0;
-    std::size_t n = 0;
-    const State_machine_edge e0 = G.out_edge(u, 0);
-    const std::uint32_t F = m_face_of_halfedge[e0.target / 3];
-    if(F != m_start_face && m_fv_stamp[F] != m_fv_epoch) {
-      for(int k = 0; k < d; ++k) {
-        const State_machine_edge e = k == 0 ? e0 : G.out_edge(u, k);
-        if(keep_vertex(e.target)) out[n++] = e;
-      }
-    } else {
-      for(int k = 0; k < d; ++k) {
-        const State_machine_edge e = k == 0 ? e0 : G.out_edge(u, k);
-        if(keep_transition(e) && keep_vertex(e.target)) out[n++] = e;
-      }
-    }
-    return n;
-  }
-  // The in-edges of `w` whose transition keep_transition() keeps and whose source is kept or
-  // is `allowed`, in `out`; returns their number.
-  std::size_t kept_in_edges(std::size_t w, std::size_t allowed, State_machine_edge out[3]) const
-  {
-    const Graph& G = m_c.smg;
-    const std::uint32_t F = m_face_of_halfedge[w / 3];
-    if(F == m_start_face && w != m_goal) return 0;
-    const bool per_edge = F != m_start_face && m_fv_stamp[F] == m_fv_epoch;
-    std::size_t n = 0;
-    for(int k = 0; k < Graph::in_count(w); ++k) {
-      State_machine_edge e;
-      if(!G.in_edge(w, k, e)) continue;
-      if(per_edge && !keep_transition(e)) continue;
-      if(e.source == allowed || keep_vertex(e.source)) out[n++] = e;
-    }
-    return n;
   }
 
   bool orthogonal(halfedge_descriptor entry, std::uint32_t first_entry) const
@@ -1035,7 +891,7 @@ public:
   // the forbidden shifts).
   bool goal_unreachable(std::size_t src, std::size_t goal, std::size_t budget)
   {
-    if(!keep_vertex(goal)) return true; // the search graph drops every edge into it
+    if(!keep_vertex(goal)) return true; // filtered_graph drops every edge into it
     if(++m_back_epoch == 0) { std::fill(m_back_stamp.begin(), m_back_stamp.end(), 0u); m_back_epoch = 1; }
     m_back_queue.clear();
     m_back_queue.push_back(goal);
