@@ -533,17 +533,17 @@ public:
     return x ^ (x >> 31);
   }
   static std::uint64_t helix_hash_seed(std::size_t n) { return std::uint64_t(n) * 0x9e3779b97f4a7c15ull; }
-  // Whether `a` and `b` (no repeats) hold the same uids.
-  bool same_uids(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b)
+  // Whether `a` and [b, b_end) (no repeats) hold the same uids.
+  bool same_uids(const std::vector<std::uint32_t>& a, const std::uint32_t* b, const std::uint32_t* b_end)
   {
-    if(a.size() != b.size()) return false;
+    if(a.size() != std::size_t(b_end - b)) return false;
     if(++match_epoch_ == 0) { std::fill(match_stamp_.begin(), match_stamp_.end(), 0u); match_epoch_ = 1; }
     for(std::uint32_t h : a) {
       if(h >= match_stamp_.size()) match_stamp_.resize(std::size_t(h) + 1, 0u);
       match_stamp_[h] = match_epoch_;
     }
-    for(std::uint32_t h : b)
-      if(h >= match_stamp_.size() || match_stamp_[h] != match_epoch_) return false;
+    for(; b != b_end; ++b)
+      if(*b >= match_stamp_.size() || match_stamp_[*b] != match_epoch_) return false;
     return true;
   }
   // Halfedge uids: the halfedge indices of the mesh when the records were started, carried
@@ -575,43 +575,64 @@ public:
   // with a previous helix that did not survive, its predecessor: the one it shares most
   // with) gets a new record that takes over the predecessor's surviving pool entries (first
   // successor in helix order) and is searched with fewer columns. A new one gets a new record.
-  void match_helices(const Mesh& m, const std::vector<Helix>& helices)
+  void match_helices(const Mesh& m, const Lines& lines, const std::vector<Helix>& helices)
   {
     ensure_uids(m);
-    std::unordered_map<std::uint64_t, std::vector<std::size_t> > known; // hash -> records, ascending
+    // Every round most of dragon's helices change, and they overlap: about 1.8 million uids
+    // in all per round on 92,000 halfedges. A helix is a stretch of a dual line, so this works
+    // on each line's uids (twice over for a closed line, so that every stretch is contiguous):
+    // a helix's hash is a difference of prefix sums and its votes are counted by runs of
+    // equal owners, not uid by uid.
+    std::vector<std::pair<std::uint64_t, std::size_t> > known; // (hash, record), ascending
     std::vector<std::size_t> previous;
-    for(std::size_t r = 0; r < records_.size(); ++r)
-      if(records_[r].alive) {
-        previous.push_back(r);
-        // (A record that lost a halfedge since cannot match: helices hold live uids only.)
-        known[records_[r].hash].push_back(r);
-        records_[r].alive = false;
+    previous.swap(alive_records_);
+    for(std::size_t r : previous) {
+      // (A record that lost a halfedge since cannot match: helices hold live uids only.)
+      known.emplace_back(records_[r].hash, r);
+      records_[r].alive = false;
+    }
+    std::sort(known.begin(), known.end());
+    const auto& L = lines.lines();
+    std::vector<std::size_t> line_begin(L.size() + 1, 0); // into the flat per-line arrays
+    for(std::size_t li = 0; li < L.size(); ++li)
+      line_begin[li + 1] = line_begin[li] + (L[li].closed ? 2 : 1) * L[li].length();
+    std::vector<std::uint32_t> line_uids(line_begin.back());
+    std::vector<std::uint64_t> prefix(line_begin.back() + L.size()); // one more entry per line
+    for(std::size_t li = 0; li < L.size(); ++li) {
+      const std::size_t n = L[li].length(), b0 = line_begin[li], len = line_begin[li + 1] - b0;
+      std::uint64_t* P = prefix.data() + b0 + li;
+      P[0] = 0;
+      for(std::size_t k = 0; k < len; ++k) {
+        const std::uint32_t u = uid_of_[std::size_t(L[li].halfedges[k < n ? k : k - n])];
+        line_uids[b0 + k] = u;
+        P[k + 1] = P[k] + uid_hash(u);
       }
-    // The helices' uids and hashes, in one pass; a record keeps its hash (uids never change).
-    std::vector<std::vector<std::uint32_t> > helix_uids(helices.size());
+    }
+    // Helix i: uids [uids_begin(i), uids_end(i)) of its line, starting at its first position.
+    auto uids_begin = [&](std::size_t i) { return line_uids.data() + line_begin[helices[i].line] + helices[i].first_position; };
+    auto uids_end = [&](std::size_t i) { return uids_begin(i) + helices[i].dual_halfedges.size(); };
     std::vector<std::uint64_t> helix_hashes(helices.size());
     for(std::size_t i = 0; i < helices.size(); ++i) {
-      helix_uids[i].reserve(helices[i].dual_halfedges.size());
-      std::uint64_t sum = helix_hash_seed(helices[i].dual_halfedges.size());
-      for(auto h : helices[i].dual_halfedges) {
-        const std::uint32_t u = uid_of_[std::size_t(h)];
-        helix_uids[i].push_back(u);
-        sum += uid_hash(u);
-      }
-      helix_hashes[i] = sum;
+      const Helix& hx = helices[i];
+      const std::size_t n = hx.dual_halfedges.size();
+      CGAL_assertion(hx.line < L.size() && hx.first_position + n <= line_begin[hx.line + 1] - line_begin[hx.line] &&
+                     (n == 0 || hx.dual_halfedges.front() == L[hx.line].halfedges[hx.first_position]));
+      const std::uint64_t* P = prefix.data() + line_begin[hx.line] + hx.line + hx.first_position;
+      helix_hashes[i] = helix_hash_seed(n) + (P[n] - P[0]);
     }
     std::vector<std::size_t> unmatched;
     for(std::size_t i = 0; i < helices.size(); ++i) {
       std::size_t match = (std::numeric_limits<std::size_t>::max)();
-      auto it = known.find(helix_hashes[i]);
-      if(it != known.end())
-        for(std::size_t r : it->second)
-          if(same_uids(records_[r].uids, helix_uids[i])) { match = r; break; }
+      for(auto it = std::lower_bound(known.begin(), known.end(), std::make_pair(helix_hashes[i], std::size_t(0)));
+          it != known.end() && it->first == helix_hashes[i]; ++it)
+        if(same_uids(records_[it->second].uids, uids_begin(i), uids_end(i))) { match = it->second; break; }
       if(match != (std::numeric_limits<std::size_t>::max)()) {
+        if(!records_[match].alive) alive_records_.push_back(match);
         records_[match].alive = true;
         records_[match].current = i;
       } else unmatched.push_back(i);
     }
+    std::sort(alive_records_.begin(), alive_records_.end());
     std::map<std::size_t, std::size_t> heir; // previous record -> the record taking its entries
     if(!unmatched.empty()) {
       const std::uint32_t none = (std::numeric_limits<std::uint32_t>::max)();
@@ -619,14 +640,30 @@ public:
       for(std::size_t r : previous)
         if(!records_[r].alive)
           for(std::uint32_t u : records_[r].uids)
-            if(!uid_dead_[u] && owner[u] == none) owner[u] = std::uint32_t(r);
+            if(owner[u] == none) owner[u] = std::uint32_t(r); // (a dead uid is on no helix)
+      // Along every line: each position's owner, and where its run of equal owners ends.
+      std::vector<std::uint32_t> line_owner(line_uids.size()), run_end(line_uids.size());
+      for(std::size_t li = 0; li < L.size(); ++li) {
+        const std::size_t b0 = line_begin[li], b1 = line_begin[li + 1];
+        for(std::size_t k = b0; k < b1; ++k) line_owner[k] = owner[line_uids[k]];
+        for(std::size_t k = b1; k-- > b0;)
+          run_end[k] = std::uint32_t(k + 1 < b1 && line_owner[k + 1] == line_owner[k] ? run_end[k + 1] : k + 1);
+      }
       // Votes in flat counters (a std::map per helix was most of this function's time).
       votes_.resize(records_.size(), 0);
       std::vector<std::uint32_t> voted;
       for(std::size_t i : unmatched) {
         voted.clear();
-        for(std::uint32_t u : helix_uids[i])
-          if(owner[u] != none && votes_[owner[u]]++ == 0) voted.push_back(owner[u]);
+        const std::size_t b0 = std::size_t(uids_begin(i) - line_uids.data()), b1 = std::size_t(uids_end(i) - line_uids.data());
+        for(std::size_t k = b0; k < b1;) {
+          const std::size_t e = (std::min)(std::size_t(run_end[k]), b1);
+          const std::uint32_t o = line_owner[k];
+          if(o != none) {
+            if(votes_[o] == 0) voted.push_back(o);
+            votes_[o] += std::uint32_t(e - k);
+          }
+          k = e;
+        }
         Helix_record rec;
         std::size_t most = 0, predecessor = 0;
         for(std::uint32_t r : voted) // the most votes, the lowest record among ties
@@ -636,14 +673,15 @@ public:
           rec.changed = true;
           heir.emplace(predecessor, records_.size()); // no-op if an earlier successor took them
         }
-        rec.uids = std::move(helix_uids[i]);
+        rec.uids.assign(uids_begin(i), uids_end(i));
         rec.hash = helix_hashes[i];
         rec.current = i;
+        alive_records_.push_back(records_.size());
         records_.push_back(std::move(rec));
       }
     }
-    for(auto& rec : records_)
-      if(!rec.alive) std::vector<std::uint32_t>().swap(rec.uids);
+    for(std::size_t r : previous)
+      if(!records_[r].alive) std::vector<std::uint32_t>().swap(records_[r].uids);
     std::vector<Pooled> kept;
     for(auto& p : pool_) {
       if(p.alive && !records_[p.helix].alive) {
@@ -657,8 +695,12 @@ public:
 
   // One round of the pooled greedy on `m` (`patches` patches, `operations` applied so far):
   // returns the pool index of the operator to apply, or `npos` when no candidate improves.
+  // `positions_ready` is called once the round has detected and matched its helices and
+  // built its layout, before anything reads or writes a position of `m` (the last round's
+  // smoothing may run until then: those steps read the connectivity only).
   std::size_t pooled_round(Mesh& m, std::size_t patches, std::size_t operations, std::uint32_t seed,
-                           Q_helix_detection_result<Mesh>& detection)
+                           Q_helix_detection_result<Mesh>& detection,
+                           const std::function<void()>& positions_ready = std::function<void()>())
   {
     const std::size_t npos = (std::numeric_limits<std::size_t>::max)();
     CGAL::Real_timer timer;
@@ -669,9 +711,8 @@ public:
     report_.seconds_detection += timer.time();
     auto& helices = detection.helices;
     sort_helices(helices);
-    visitor_.on_helices_detected(detection);
     const std::vector<char> protected_loops = loop_protection(m, detection);
-    match_helices(m, helices);
+    match_helices(m, lines, helices);
     // The round's base complex, read by every lane's incremental counts (no operator
     // changes `m` within the lazy selection).
     const Patch_layout<Point>* layout = nullptr;
@@ -686,6 +727,9 @@ public:
         throw std::logic_error("patch layout of the round has " + std::to_string(layout_.number_of_patches()) +
                                " patches, not " + std::to_string(patches));
     }
+    if(positions_ready)
+      positions_ready();
+    visitor_.on_helices_detected(detection); // (the visitor may read the positions)
 
     std::unique_ptr<GP_operator_finder<Mesh> > finder; // built on first use
     auto the_finder = [&]() -> GP_operator_finder<Mesh>& {
@@ -852,8 +896,8 @@ public:
     // The helices not searched yet, most wound first. Bounded work per round on large
     // meshes: the helices beyond the bound (the least wound) wait for a later round.
     std::vector<std::size_t> pending;
-    for(std::size_t r = 0; r < records_.size(); ++r)
-      if(records_[r].alive && !records_[r].searched) pending.push_back(r);
+    for(std::size_t r : alive_records_)
+      if(!records_[r].searched) pending.push_back(r);
     std::sort(pending.begin(), pending.end(),
               [&](std::size_t a, std::size_t b) { return records_[a].current < records_[b].current; });
     const std::size_t bound = m.number_of_faces() >= settings_.several_operators_from_faces
@@ -948,8 +992,7 @@ public:
       // all columns (not on large meshes: there it cost dragon 30 % more time for a result
       // no better), and refresh what is stale before giving up.
       const bool deepen = m.number_of_faces() < settings_.several_operators_from_faces;
-      for(std::size_t r = 0; r < records_.size(); ++r) {
-        if(!records_[r].alive) continue;
+      for(std::size_t r : alive_records_) {
         if(records_[r].searched && !records_[r].second_closed) close_second(r);
         if(!records_[r].searched || (deepen && records_[r].changed && !records_[r].deepened)) {
           if(records_[r].searched) records_[r].deepened = true;
@@ -1147,7 +1190,7 @@ public:
   }
 
   // Forgets the pool (the mesh was changed outside apply_pooled()).
-  void clear_pool() { pool_.clear(); records_.clear(); touched_.clear(); whole_mesh_changed_ = true; uids_valid_ = false; }
+  void clear_pool() { pool_.clear(); records_.clear(); alive_records_.clear(); touched_.clear(); whole_mesh_changed_ = true; uids_valid_ = false; }
 
   // An operator worth applying: fewer patches, and more than `face_weight` patches gained
   // per quad removed.
@@ -1262,6 +1305,7 @@ private:
   std::vector<Lane> lanes_;
   std::vector<Pooled> pool_;
   std::vector<Helix_record> records_;
+  std::vector<std::size_t> alive_records_; // the records of the latest detection, ascending
   std::vector<char> blocked_; // vertices near this round's applied operators
   std::vector<char> touched_; // vertices near the operators applied since the last smoothing
   std::vector<Halfedge_index> loop_list_; // the halfedges loop_protection() flagged
@@ -1380,9 +1424,26 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
     Optimizer optimizer(settings, visitor, report);
     std::set<std::vector<long> > visited; // states the look-ahead went through
 
+    // A round's smoothing moves positions only, so with more than one thread it runs while
+    // the next round detects and matches its helices (which read the connectivity only);
+    // finish_round() waits for it, then keeps the best state and reports the progress of
+    // the round it ended. (Fertility: 94 % of the search time runs on both cores, and the
+    // smoothing was 11 % of the wall time, serial; on dragon it overlaps detection and
+    // matching, 20 % of the instructions, serial as well.)
+    internal::Background_task smoothing_task;
+    double smoothing_seconds = 0;
+    std::function<void()> finish_round; // what is left of the last round, if anything
+    auto end_round = [&]() {
+      if(!finish_round) return;
+      const std::function<void()> f = std::move(finish_round);
+      finish_round = nullptr;
+      f();
+    };
+
     for(;;) {
       Q_helix_detection_result<Mesh> detection;
       if(report.operations >= max_ops) {
+        end_round();
         // Detection only, for the report.
         detection = detect_q_helices(pm);
         visitor.on_helices_detected(detection);
@@ -1394,7 +1455,8 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
         break;
       }
       const std::size_t chosen = optimizer.pooled_round(pm, patches, report.operations,
-                                                        seed, detection);
+                                                        seed, detection, end_round);
+      end_round(); // (pooled_round() did, unless it threw)
       if(report.rounds == 0)
         report.input_q_helices = detection.helices.size();
       report.output_q_helices = detection.helices.size();
@@ -1439,23 +1501,22 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
         optimizer.clear_pool(); // the replay renumbered the mesh
         (void)found;
       }
-      timer.reset(); timer.start();
       {
         // Only around the operators of this round (the rest of the mesh did not change;
         // nothing combinatorial depends on the positions); the final pass smooths everything.
-        const std::vector<char> region = optimizer.take_smoothing_region(pm, 2);
-        if(smoothing > 0)
-          internal::smooth_tangentially_some(pm, reference, parameters::edge_is_feature_map(features,
-                                               CGAL::parameters::vertex_is_constrained_map(constrained)
-                                                 .number_of_iterations(smoothing)),
-                                             region.empty() ? nullptr : &region);
-      }
-      timer.stop();
-      report.seconds_smoothing += timer.time();
-      if(patches < best_patches) {
-        best = pm;
-        best_patches = patches;
-        best_operations = report.operations;
+        std::shared_ptr<const std::vector<char> > region =
+          std::make_shared<const std::vector<char> >(optimizer.take_smoothing_region(pm, 2));
+        smoothing_task.start([&pm, &reference, &features, &constrained, &smoothing_seconds, smoothing, region]() {
+          CGAL::Real_timer smoothing_timer;
+          smoothing_timer.start();
+          if(smoothing > 0)
+            internal::smooth_tangentially_some(pm, reference, parameters::edge_is_feature_map(features,
+                                                 CGAL::parameters::vertex_is_constrained_map(constrained)
+                                                   .number_of_iterations(smoothing)),
+                                               region->empty() ? nullptr : region.get());
+          smoothing_timer.stop();
+          smoothing_seconds = smoothing_timer.time();
+        }, settings.threads > 1);
       }
       Base_complex_optimization_progress progress;
       progress.round = report.rounds;
@@ -1463,10 +1524,23 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
       progress.faces = pm.number_of_faces();
       progress.patches = patches;
       progress.q_helices = detection.helices.size();
-      progress.best_patches = best_patches;
-      progress.seconds = total.time();
-      visitor.on_progress(progress);
+      const std::size_t round_patches = patches, round_operations = report.operations;
+      finish_round = [&, progress, round_patches, round_operations]() mutable {
+        smoothing_task.join();
+        report.seconds_smoothing += smoothing_seconds;
+        if(round_patches < best_patches) {
+          best = pm;
+          best_patches = round_patches;
+          best_operations = round_operations;
+        }
+        progress.best_patches = best_patches;
+        progress.seconds = total.time();
+        visitor.on_progress(progress);
+      };
+      if(settings.threads <= 1)
+        end_round();
     }
+    end_round();
     if(best_operations != report.operations) {
       internal::restore_in_place(pm, best);
       report.operations = best_operations;
