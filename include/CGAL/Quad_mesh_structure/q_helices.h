@@ -198,6 +198,7 @@ detect_q_helices_impl(const Dual_parametric_lines<FaceGraph>& lines, const Named
     if(l.reverse < li) continue; // each undirected line once
     if(l.closed) ++result.number_of_closed_dual_lines;
     const std::size_t n = l.length();
+    const std::size_t first_anchor = anchors.size();
     for(std::size_t p = 0; p < n; ++p) {
       const halfedge_descriptor e = l.halfedges[p];
       const halfedge_descriptor d0 = next(e, g);
@@ -221,8 +222,10 @@ detect_q_helices_impl(const Dual_parametric_lines<FaceGraph>& lines, const Named
         else anchors.push_back({li, q, -h, n - delta});
       }
     }
+    // The anchors are sorted by line first and made line by line: sorting each line's is
+    // the full sort, at a fraction of its cost.
+    std::sort(anchors.begin() + std::ptrdiff_t(first_anchor), anchors.end());
   }
-  std::sort(anchors.begin(), anchors.end());
   anchors.erase(std::unique(anchors.begin(), anchors.end(),
                             [](const internal::Q_helix_anchor<FaceGraph>& a,
                                const internal::Q_helix_anchor<FaceGraph>& b) {
@@ -288,9 +291,14 @@ detect_q_helices_impl(const Dual_parametric_lines<FaceGraph>& lines, const Named
       }
       if(contains_smaller) { ++result.rejected_containing_smaller_pitch; continue; }
       has_minimal_helix[H.line] = 1;
+      // positions first_position .. first_position + length - 1, modulo the line's length
+      // (two copies, not a division per halfedge: dragon's helices hold 1.8 million)
+      const std::size_t head = (std::min)(H.length, l.length() - H.first_position);
       H.dual_halfedges.reserve(H.length);
-      for(std::size_t k = 0; k < H.length; ++k)
-        H.dual_halfedges.push_back(l.halfedges[(H.first_position + k) % l.length()]);
+      H.dual_halfedges.assign(l.halfedges.begin() + std::ptrdiff_t(H.first_position),
+                              l.halfedges.begin() + std::ptrdiff_t(H.first_position + head));
+      H.dual_halfedges.insert(H.dual_halfedges.end(), l.halfedges.begin(),
+                              l.halfedges.begin() + std::ptrdiff_t(H.length - head));
       result.helices.push_back(std::move(H));
     }
     a = b;
