@@ -104,19 +104,25 @@ namespace internal {
 // (constrained, feature corner, boundary corner).
 enum class Smoothing_role { surface, feature_line, fixed };
 
+// (Only for the vertices flagged in `only`, by vertex index, if given: the optimizer smooths
+// the surroundings of each round's operators.)
 template <class FaceGraph, class EdgeIsFeatureMap, class VertexIsConstrainedMap>
 std::vector<Smoothing_role> smoothing_roles(const FaceGraph& g, EdgeIsFeatureMap efm,
-                                            VertexIsConstrainedMap vcm)
+                                            VertexIsConstrainedMap vcm,
+                                            const std::vector<char>* only = nullptr)
 {
   std::vector<Smoothing_role> roles(num_vertices(g), Smoothing_role::surface);
   for(auto v : vertices(g)) {
+    const std::size_t vi = get(CGAL::vertex_index, g, v);
+    if(only && (vi >= only->size() || !(*only)[vi]))
+      continue;
     std::size_t lines = 0;
     for(auto h : halfedges_around_target(v, g))
       lines += (get(efm, edge(h, g)) || is_border(edge(h, g), g)) ? 1 : 0;
     Smoothing_role r = lines == 0 ? Smoothing_role::surface
                      : lines == 2 ? Smoothing_role::feature_line : Smoothing_role::fixed;
     if(get(vcm, v)) r = Smoothing_role::fixed;
-    roles[get(CGAL::vertex_index, g, v)] = r;
+    roles[vi] = r;
   }
   return roles;
 }
@@ -170,7 +176,7 @@ void smooth_tangentially_some(PolygonMesh& pm, const Smoothing_reference<Point>&
   const unsigned int iterations = choose_parameter(get_parameter(np, CGAL::internal_np::number_of_iterations), 5u);
   auto efm = internal::smoothing_feature_map<PolygonMesh>(np);
   auto vpm = get(CGAL::vertex_point, pm);
-  const auto roles = internal::smoothing_roles(pm, efm, internal::smoothing_constrained_map<PolygonMesh>(np));
+  const auto roles = internal::smoothing_roles(pm, efm, internal::smoothing_constrained_map<PolygonMesh>(np), only);
   std::vector<vertex_descriptor> nbrs;
   for(unsigned int it = 0; it < iterations; ++it) {
     for(vertex_descriptor v : vertices(pm)) {
@@ -195,10 +201,16 @@ void smooth_tangentially_some(PolygonMesh& pm, const Smoothing_reference<Point>&
       } else {
         q = reference.project_to_features(p + d, p);
       }
-      const double before = internal::worst_incident_jacobian(v, pm);
+      // Undone if after < min(before, 0.05): `before` matters only when after < 0.05 (most
+      // moves keep every incident quad above that: one evaluation instead of two).
       put(vpm, v, q);
-      if(internal::worst_incident_jacobian(v, pm) < (std::min)(before, 0.05))
+      const double after = internal::worst_incident_jacobian(v, pm);
+      if(after < 0.05) {
         put(vpm, v, p);
+        const double before = internal::worst_incident_jacobian(v, pm);
+        if(!(after < before))
+          put(vpm, v, q);
+      }
     }
   }
 }
