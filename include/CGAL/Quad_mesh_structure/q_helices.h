@@ -274,18 +274,23 @@ detect_q_helices_impl(const Dual_parametric_lines<FaceGraph>& lines, const Named
 
   // Minimality. Candidates are grouped by line (anchors were sorted by line first).
   std::vector<char> has_minimal_helix(L.size(), 0);
+  std::vector<std::pair<std::size_t, std::size_t> > by_pitch; // (|pitch|, candidate) of one line
   for(std::size_t a = 0; a < candidates.size();) {
     std::size_t b = a;
     while(b < candidates.size() && candidates[b].line == candidates[a].line) ++b;
     const Line& l = L[candidates[a].line];
+    // The line's candidates by increasing |pitch|: each one is compared with those of a
+    // smaller |pitch| only (testing all pairs was a third of dragon's detection).
+    by_pitch.clear();
+    for(std::size_t j = a; j < b; ++j) by_pitch.emplace_back(std::size_t(std::abs(candidates[j].pitch)), j);
+    std::sort(by_pitch.begin(), by_pitch.end());
     for(std::size_t i = a; i < b; ++i) {
       Q_helix<FaceGraph>& H = candidates[i];
       const std::size_t ah = std::size_t(std::abs(H.pitch));
       if(ah > H.turn_length) { ++result.rejected_pitch_above_turn; continue; }
       bool contains_smaller = false;
-      for(std::size_t j = a; j < b && !contains_smaller; ++j) {
-        const Q_helix<FaceGraph>& S = candidates[j];
-        if(j == i || std::size_t(std::abs(S.pitch)) >= ah) continue;
+      for(std::size_t k = 0; k < by_pitch.size() && by_pitch[k].first < ah && !contains_smaller; ++k) {
+        const Q_helix<FaceGraph>& S = candidates[by_pitch[k].second];
         contains_smaller = internal::interval_contains(H.first_position, H.length, S.first_position,
                                                        S.length, l.length(), l.closed);
       }
