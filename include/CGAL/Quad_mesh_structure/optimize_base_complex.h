@@ -1021,6 +1021,11 @@ public:
   // neighbours in incident faces: what executing it may change or read.
   static void block_around(const Mesh& m, const GP_operator<Mesh>& op, std::vector<char>& blocked)
   {
+    for_around(m, op, [&](std::size_t w) { blocked[w] = 1; });
+  }
+  template <class F>
+  static void for_around(const Mesh& m, const GP_operator<Mesh>& op, const F& f_of_vertex)
+  {
     for(const auto& s : op.steps)
       for(auto h : {s.halfedge, m.opposite(s.halfedge)}) {
         if(m.is_border(h)) continue;
@@ -1028,7 +1033,7 @@ public:
           for(auto f : faces_around_target(m.halfedge(v), m))
             if(f != Mesh::null_face())
               for(auto w : vertices_around_face(m.halfedge(f), m))
-                blocked[std::size_t(w)] = 1;
+                f_of_vertex(std::size_t(w));
       }
   }
   static bool is_blocked(const Mesh& m, const GP_operator<Mesh>& op, const std::vector<char>& blocked)
@@ -1080,6 +1085,7 @@ public:
       return pool_[a].e.score > pool_[b].e.score;
     });
     std::unique_ptr<Trial_executor> finder;
+    std::vector<std::size_t> around; // what block_around() would flag, as a list
     for(std::size_t i : order) {
       if(operations >= max_ops) break;
       if(!pool_[i].alive) continue; // lost an edge to an operator of this round
@@ -1089,12 +1095,19 @@ public:
       CGAL::Real_timer timer;
       timer.start();
       if(!finder) finder.reset(new Trial_executor(m, gp_parameters(m)));
+      // Its surroundings on the mesh before it (the trial below, if it improves, is kept).
+      around.clear();
+      for_around(m, c.op, [&](std::size_t w) { around.push_back(w); });
       const GP_execution_result r = finder->trial(c.op.steps, long(c.op.predicted_removed_faces), true);
       ++report_.candidates_evaluated;
       std::size_t after = 0;
       if(r) {
-        Rollback_guard<Trial_executor> guard{*finder};
-        after = count_trial(m, *finder, patch_counter_, nullptr, incremental_counter_);
+        try {
+          after = count_trial(m, *finder, patch_counter_, nullptr, incremental_counter_);
+        } catch(...) {
+          finder->rollback();
+          throw;
+        }
       }
       timer.stop();
       report_.seconds_evaluation += timer.time();
@@ -1103,11 +1116,15 @@ public:
       c.info.faces_before = m.number_of_faces();
       c.info.patches_after = after;
       c.info.removed_faces = r.removed_faces;
-      if(!is_improving(c)) continue;
-      block_around(m, c.op, blocked_);
-      block_around(m, c.op, touched_);
+      if(!is_improving(c)) {
+        finder->rollback();
+        continue;
+      }
+      // The trial is the execution execute_gp_operator() would do (same mesh, flags and
+      // checks): kept instead of rolled back and done again with a new context.
+      for(std::size_t w : around) blocked_[w] = touched_[w] = 1;
+      finder->commit(m);
       finder.reset(); // its flags describe the mesh before the operator
-      if(!execute_gp_operator(m, c.op, gp_parameters(m))) continue; // as the trial: a guard
       pool_[i].alive = false;
       patches = after;
       ++operations;
@@ -1286,6 +1303,17 @@ private:
     bool removed_by_trial(Element x) const { return executor.removed_by_run(x); }
     const Executor& last_trial() const { return executor; }
     void rollback() { executor.rollback(); }
+    // Keeps the pending successful trial, as execute_gp_operator() does: a glued edge keeps
+    // the feature flag of either half.
+    void commit(Mesh& m)
+    {
+      auto f = features(m);
+      std::vector<std::pair<Edge_index, bool> > updates;
+      for(const auto& kr : executor.glued_edges())
+        updates.emplace_back(m.edge(kr.first), f[m.edge(kr.first)] || f[m.edge(kr.second)]);
+      executor.commit();
+      for(const auto& u : updates) f[u.first] = u.second;
+    }
   };
 
   Settings settings_;
