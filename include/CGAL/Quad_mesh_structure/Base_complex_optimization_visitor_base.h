@@ -61,7 +61,9 @@ struct Base_complex_optimization_visitor_base
   /// Called after every GP-operator applied to the mesh.
   template <class GPOperator>
   void on_operator_applied(const GPOperator&, const Base_complex_optimization_candidate&) {}
-  /// Called at the end of every round.
+  /// Called at the end of every round, once its smoothing is done: with more than one
+  /// thread that smoothing runs while the next round detects its helices, so the call comes
+  /// just before that round's `on_helices_detected()`.
   void on_progress(const Base_complex_optimization_progress&) {}
 };
 

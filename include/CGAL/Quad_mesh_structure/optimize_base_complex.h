@@ -1436,7 +1436,10 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
     const Smoothing_reference<Point> reference(input_snapshot, features);
 
     std::size_t patches = report.input.base_complex.number_of_patches;
-    Mesh best = pm;
+    // The best state so far: `pm` itself while its last round improved (every operator
+    // applied outside the look-ahead removes patches), copied only before a look-ahead path
+    // may leave it (a copy per round was 0.1-0.2 s of dragon's serial time).
+    std::unique_ptr<Mesh> best_copy;
     std::size_t best_patches = patches, best_operations = 0;
     report.trajectory.push_back({0, pm.number_of_faces(), patches});
     const std::size_t input_faces = pm.number_of_faces();
@@ -1517,6 +1520,8 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
           break;
         // Replay the path on pm: every operator was found on the garbage-collected state the
         // one before it left, which the replay reproduces index for index.
+        if(best_operations == report.operations && !path.empty())
+          best_copy.reset(new Mesh(pm));
         for(const auto& step : path) {
           if(!execute_gp_operator(pm, step.op, gp_np))
             throw std::logic_error("optimize_base_complex: a look-ahead operator did not replay");
@@ -1557,7 +1562,7 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
         smoothing_task.join();
         report.seconds_smoothing += smoothing_seconds;
         if(round_patches < best_patches) {
-          best = pm;
+          best_copy.reset(); // pm is the best state
           best_patches = round_patches;
           best_operations = round_operations;
         }
@@ -1570,7 +1575,9 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
     }
     end_round();
     if(best_operations != report.operations) {
-      internal::restore_in_place(pm, best);
+      if(!best_copy)
+        throw std::logic_error("optimize_base_complex: the best state was not kept");
+      internal::restore_in_place(pm, *best_copy);
       report.operations = best_operations;
       while(!report.trajectory.empty() && report.trajectory.back().operations > best_operations)
         report.trajectory.pop_back();
