@@ -863,12 +863,14 @@ public:
         }
       }
     };
-    // In chunks of 16 tasks per lane, so that the visitor hears of the helices searched while
+    // In chunks of 64 tasks per lane, so that the visitor hears of the helices searched while
     // a long batch runs (a stuck round on the 92,628-quad dragon queues all 2652 helices).
+    // Each chunk ends at a barrier: with 16, fertility's rounds (about 56 tasks) had two, and
+    // it took 0.944 s instead of 0.919 s (means of 6 alternated runs, 2 threads).
     auto run_searches = [&]() {
       for(std::size_t begin = 0; begin < queued.size(); ) {
         const std::size_t n_lanes = prepare_lanes(queued.size() - begin);
-        const std::size_t end = (std::min)(queued.size(), begin + 16 * n_lanes);
+        const std::size_t end = (std::min)(queued.size(), begin + 64 * n_lanes);
         run_search_chunk(begin, end, n_lanes);
         begin = end;
       }
