@@ -139,22 +139,25 @@ public:
     Out_edge_iterator() = default;
     /// The iterator at the `k`-th of the `n` out-edges of `v` in `g` (`k == n`: past the end).
     Out_edge_iterator(const State_machine_graph* g, vertex_descriptor v, int k, int n)
-      : m_g(g), m_v(v), m_k(k), m_n(n)
+      : m_g(g), m_k(k), m_n(n)
     {
-      if(m_k < m_n) m_edge = m_g->out_edge(m_v, m_k);
+      m_edge.source = v;
+      m_state = unsigned(v % 3); // once per vertex, not per edge
+      if(m_k < m_n) m_g->set_out_edge(m_edge, m_state, m_k);
     }
 
   private:
     friend class boost::iterator_core_access;
     const State_machine_edge& dereference() const { return m_edge; }
-    bool equal(const Out_edge_iterator& o) const { return m_v == o.m_v && m_k == o.m_k; }
+    // Only iterators of one vertex's range are compared (as for any forward iterator).
+    bool equal(const Out_edge_iterator& o) const { return m_k == o.m_k; }
     void increment()
     {
-      if(++m_k < m_n) m_edge = m_g->out_edge(m_v, m_k);
+      if(++m_k < m_n) m_g->set_out_edge(m_edge, m_state, m_k);
     }
 
     const State_machine_graph* m_g = nullptr;
-    vertex_descriptor m_v = 0;
+    unsigned m_state = 0;
     int m_k = 0, m_n = 0;
     State_machine_edge m_edge;
   };
@@ -169,15 +172,18 @@ public:
     In_edge_iterator() = default;
     /// The iterator at the first in-edge of `v` in `g` from position `k` on (`k == 3`: past the end).
     In_edge_iterator(const State_machine_graph* g, vertex_descriptor v, int k)
-      : m_g(g), m_v(v), m_k(k)
+      : m_g(g), m_k(k)
     {
+      m_edge.target = v;
+      m_state = unsigned(v % 3); // once per vertex, not per edge
       advance();
     }
 
   private:
     friend class boost::iterator_core_access;
     const State_machine_edge& dereference() const { return m_edge; }
-    bool equal(const In_edge_iterator& o) const { return m_v == o.m_v && m_k == o.m_k; }
+    // Only iterators of one vertex's range are compared (as for any forward iterator).
+    bool equal(const In_edge_iterator& o) const { return m_k == o.m_k; }
     void increment()
     {
       ++m_k;
@@ -186,13 +192,13 @@ public:
     // Moves to the first existing in-edge from position m_k on.
     void advance()
     {
-      for(const int n = in_count(m_v); m_k < n; ++m_k)
-        if(m_g->in_edge(m_v, m_k, m_edge)) return;
+      for(const int n = m_state == unsigned(Atomic_operation::collapse) ? 3 : 2; m_k < n; ++m_k)
+        if(m_g->set_in_edge(m_edge, m_state, m_k)) return;
       m_k = 3;
     }
 
     const State_machine_graph* m_g = nullptr;
-    vertex_descriptor m_v = 0;
+    unsigned m_state = 0;
     int m_k = 3;
     State_machine_edge m_edge;
   };
@@ -270,17 +276,24 @@ public:
   /// The `k`-th out-edge of `v`, `k < out_degree(v)`.
   State_machine_edge out_edge(vertex_descriptor v, int k) const
   {
+    State_machine_edge e;
+    e.source = v;
+    set_out_edge(e, unsigned(v % 3), k);
+    return e;
+  }
+  /// \cond SKIP_IN_MANUAL
+  /// Internal: sets `e`'s target and turn to those of the `k`-th out-edge of `e.source`,
+  /// whose state is `s`.
+  void set_out_edge(State_machine_edge& e, unsigned s, int k) const
+  {
     // automaton_transitions() as a table: (turn, state) per (state, k).
     static constexpr unsigned char turn_of[3][3] = {{0, 2, 0}, {0, 1, 2}, {0, 1, 0}};
     static constexpr unsigned char state_of[3][3] = {{0, 1, 0}, {1, 0, 2}, {2, 1, 0}};
-    const std::size_t s = v % 3;
     const unsigned char turn = turn_of[s][k];
-    State_machine_edge e;
-    e.source = v;
-    e.target = 3 * std::size_t(m_continuation[v - s + turn]) + state_of[s][k];
+    e.target = 3 * std::size_t(m_continuation[e.source - s + turn]) + state_of[s][k];
     e.turn = Turn(turn);
-    return e;
   }
+  /// \endcond
 
   /// The index of the dual halfedge whose `turn` continuation is the halfedge of index `i`
   /// (the graph is searched backwards with it), or `std::size_t(-1)` if there is none.
@@ -308,17 +321,26 @@ public:
   /// and the turn for the state entered) in `e`; `false` if that predecessor does not exist.
   bool in_edge(vertex_descriptor v, int k, State_machine_edge& e) const
   {
+    State_machine_edge x;
+    x.target = v;
+    if(!set_in_edge(x, unsigned(v % 3), k)) return false;
+    e = x;
+    return true;
+  }
+  /// \cond SKIP_IN_MANUAL
+  /// Internal: in_edge() for `e.target`, whose state is `s`; sets `e`'s source and turn.
+  bool set_in_edge(State_machine_edge& e, unsigned s, int k) const
+  {
     static constexpr unsigned char in_state[3][3] = {{0, 1, 0}, {0, 1, 2}, {1, 2, 0}};
     static constexpr unsigned char in_turn[3][3] = {{0, 1, 0}, {2, 0, 1}, {2, 0, 0}};
-    const std::size_t s = v % 3;
     const unsigned char turn = in_turn[s][k];
-    const std::uint32_t p = m_predecessor[v - s + turn];
+    const std::uint32_t p = m_predecessor[e.target - s + turn];
     if(p == no_continuation) return false;
     e.source = 3 * std::size_t(p) + in_state[s][k];
-    e.target = v;
     e.turn = Turn(turn);
     return true;
   }
+  /// \endcond
   /// The in-edges of `v` (a `BidirectionalGraph`, so that `boost::reverse_graph` searches
   /// backwards).
   std::pair<In_edge_iterator, In_edge_iterator> in_edges(vertex_descriptor v) const

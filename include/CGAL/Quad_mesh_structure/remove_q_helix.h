@@ -23,7 +23,6 @@
 #include <cstdint>
 #include <optional>
 #include <random>
-#include <unordered_set>
 #include <vector>
 
 namespace CGAL {
@@ -71,16 +70,22 @@ correction_column(typename boost::graph_traits<FaceGraph>::halfedge_descriptor e
   typedef typename boost::graph_traits<FaceGraph>::face_descriptor face_descriptor;
   auto fid = [&](face_descriptor f) { return std::size_t(get(CGAL::face_index, g, f)); };
   const face_descriptor start = face(e, g);
-  // The faces passed (a column is short: no flags over all faces, which cost O(#faces) per column).
-  std::unordered_set<std::size_t> seen;
-  seen.insert(fid(start));
+  // The faces passed, as stamps kept per thread: flags cleared per column cost O(#faces) per
+  // column, and an unordered_set was 1.8 % of fertility's instructions.
+  static thread_local std::vector<std::uint32_t> stamp;
+  static thread_local std::uint32_t epoch = 0;
+  if(stamp.size() < region.size()) stamp.resize(region.size(), 0u);
+  if(++epoch == 0) { std::fill(stamp.begin(), stamp.end(), 0u); epoch = 1; }
+  stamp[fid(start)] = epoch;
   auto walk = [&](halfedge_descriptor h, std::vector<halfedge_descriptor>& out) -> bool {
     for(;;) {
       if(is_border(opposite(h, g), g)) return false;
       const face_descriptor b = face(opposite(h, g), g);
-      if(!region[fid(b)]) return false;
+      const std::size_t fb = fid(b);
+      if(!region[fb]) return false;
       if(b == start) { out.push_back(h); return true; }
-      if(!seen.insert(fid(b)).second) return false;
+      if(stamp[fb] == epoch) return false;
+      stamp[fb] = epoch;
       out.push_back(h);
       h = next_dual_halfedge(h, Turn::straight, g);
     }

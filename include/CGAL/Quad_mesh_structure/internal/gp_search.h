@@ -693,7 +693,8 @@ public:
     void push(std::size_t v)
     {
       if(v == end && v != root) return;
-      bucket(dist(v)).push(std::uint32_t(v), dist(v));
+      const unsigned d = dist(v);
+      bucket(d).push(std::uint32_t(v), d);
       ++count;
       settled = false;
     }
