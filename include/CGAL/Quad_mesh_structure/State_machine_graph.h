@@ -192,7 +192,7 @@ public:
     // Moves to the first existing in-edge from position m_k on.
     void advance()
     {
-      for(const int n = m_state == unsigned(Atomic_operation::collapse) ? 3 : 2; m_k < n; ++m_k)
+      for(const int n = in_count_of_state(m_state); m_k < n; ++m_k)
         if(m_g->set_in_edge(m_edge, m_state, m_k)) return;
       m_k = 3;
     }
@@ -316,7 +316,11 @@ public:
 
   /// Positions of the in-edge table of `v` (3 into the collapse state, 2 into a shift); a
   /// position is an edge only if the predecessor exists (see `in_edge()`).
-  static int in_count(vertex_descriptor v) { return v % 3 == std::size_t(Atomic_operation::collapse) ? 3 : 2; }
+  static int in_count(vertex_descriptor v) { return in_count_of_state(unsigned(v % 3)); }
+  /// \cond SKIP_IN_MANUAL
+  /// Internal: in_count() for a vertex in state `s`.
+  static int in_count_of_state(unsigned s) { return s == unsigned(Atomic_operation::collapse) ? 3 : 2; }
+  /// \endcond
   /// The `k`-th possible transition into `v` (the automaton reversed: the predecessor's state
   /// and the turn for the state entered) in `e`; `false` if that predecessor does not exist.
   bool in_edge(vertex_descriptor v, int k, State_machine_edge& e) const

@@ -543,6 +543,22 @@ close_gp_operator(FaceGraph& g, const std::vector<GP_operator_step<FaceGraph> >&
   return finder.close(open_path, forbidden_steps);
 }
 
+namespace internal {
+
+// Commits `executor`'s pending successful run on `g`. Glued edges keep the feature flag of
+// either half, read before the commit removes one of them.
+template <class FaceGraph, class Executor, class EdgeIsFeatureMap>
+void commit_keeping_features(FaceGraph& g, Executor& executor, EdgeIsFeatureMap is_feature)
+{
+  std::vector<std::pair<typename boost::graph_traits<FaceGraph>::edge_descriptor, bool> > updates;
+  for(const auto& kr : executor.glued_edges())
+    updates.emplace_back(edge(kr.first, g), get(is_feature, edge(kr.first, g)) || get(is_feature, edge(kr.second, g)));
+  executor.commit();
+  for(const auto& u : updates) put(is_feature, u.first, u.second);
+}
+
+} // namespace internal
+
 /// \ingroup PkgQuadMeshStructureGPOperatorsRef
 /// Executes the GP-operator `op` on `g`, the mesh state it was found on: the atomic
 /// operations in step order, 2-gons removed as they appear, collapsed vertices merged at the
@@ -571,16 +587,9 @@ GP_execution_result execute_gp_operator(FaceGraph& g, const GP_operator<FaceGrap
   r.failed_step = w.failed_step;
   if(!w.ok()) return r;
   r.removed_faces = w.removed_faces;
-  // Glued edges keep the feature flag of either half; read before the removal so the
-  // removed edge can still be read.
-  auto is_feature = CGAL::parameters::choose_parameter(
+  internal::commit_keeping_features(g, executor, CGAL::parameters::choose_parameter(
     CGAL::parameters::get_parameter(np, internal_np::edge_is_feature),
-    CGAL::Constant_property_map<typename boost::graph_traits<FaceGraph>::edge_descriptor, bool>(false));
-  std::vector<std::pair<typename boost::graph_traits<FaceGraph>::edge_descriptor, bool> > updates;
-  for(const auto& kr : executor.glued_edges())
-    updates.emplace_back(edge(kr.first, g), get(is_feature, edge(kr.first, g)) || get(is_feature, edge(kr.second, g)));
-  executor.commit();
-  for(const auto& u : updates) put(is_feature, u.first, u.second);
+    CGAL::Constant_property_map<typename boost::graph_traits<FaceGraph>::edge_descriptor, bool>(false)));
   return r;
 }
 

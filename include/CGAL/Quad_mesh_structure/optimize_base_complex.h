@@ -1305,17 +1305,8 @@ private:
     bool removed_by_trial(Element x) const { return executor.removed_by_run(x); }
     const Executor& last_trial() const { return executor; }
     void rollback() { executor.rollback(); }
-    // Keeps the pending successful trial, as execute_gp_operator() does: a glued edge keeps
-    // the feature flag of either half.
-    void commit(Mesh& m)
-    {
-      auto f = features(m);
-      std::vector<std::pair<Edge_index, bool> > updates;
-      for(const auto& kr : executor.glued_edges())
-        updates.emplace_back(m.edge(kr.first), f[m.edge(kr.first)] || f[m.edge(kr.second)]);
-      executor.commit();
-      for(const auto& u : updates) f[u.first] = u.second;
-    }
+    // Keeps the pending successful trial, as execute_gp_operator() does.
+    void commit(Mesh& m) { internal::commit_keeping_features(m, executor, features(m)); }
   };
 
   Settings settings_;
