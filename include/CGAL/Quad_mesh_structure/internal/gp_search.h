@@ -7,9 +7,9 @@
 //
 // Every per-search record is epoch-stamped: starting a search costs O(1) and a search costs
 // what it visits, whatever the mesh size. What a search reads and writes of a graph vertex
-// (colour, distance, predecessor, exclusion) is one 16-byte record instead of five arrays
-// (on the 92,628-quad dragon: 157 -> 113 ns per vertex reached), next to the vertex's record
-// for the backward half of a bidirectional search.
+// (colour, distance, predecessor) is one 12-byte record instead of four arrays (on the
+// 92,628-quad dragon: 157 -> 113 ns per vertex reached, with the exclusion stamp then in the
+// record), next to the vertex's record for the backward half of a bidirectional search.
 #ifndef CGAL_QUAD_MESH_STRUCTURE_INTERNAL_GP_SEARCH_H
 #define CGAL_QUAD_MESH_STRUCTURE_INTERNAL_GP_SEARCH_H
 
@@ -67,17 +67,15 @@ public:
 
   // ---- Per-vertex search record. `stamp` tells whether the other search fields belong to
   // the current search (m_epoch); `dc` packs distance << 3 | colour (boost's colours fit in
-  // 3 bits); `forbid` is the exclusion stamp (see keep_vertex()).
+  // 3 bits).
   struct Vstate
   {
     std::uint32_t stamp = 0;
     std::uint32_t dc = 0;
     std::uint32_t pred = 0;
-    std::uint32_t forbid = 0;
   };
-  // A vertex's forward record and the backward one of bidirectional_cheapest_path() (whose
-  // `forbid` is unused) side by side: the forward half reads the backward distance of every
-  // vertex it reaches, so both records in one 32-byte block cost one cache line, not two.
+  // A vertex's forward record and the backward one of bidirectional_cheapest_path() side by
+  // side: the forward half reads the backward distance of every vertex it reaches.
   struct Vrecords
   {
     Vstate f, b;
@@ -167,6 +165,7 @@ public:
     BOOST_CONCEPT_ASSERT((boost::ReadWritePropertyMapConcept<Color_map, std::size_t>));
     const std::size_t nvert = c.smg.number_of_graph_vertices();
     m_vs.assign(nvert, Vrecords());
+    m_forbid.assign(nvert, 0u);
     m_back_stamp.assign(nvert, 0);
     m_static_ok.assign(nvert, 0);
     for(std::size_t v = 0; v < nvert; ++v)
@@ -213,7 +212,7 @@ public:
   }
 
   // One load: stamps of earlier calls are below the current epoch, static exclusions above.
-  bool keep_vertex(std::size_t v) const { return m_vs[v].f.forbid < m_forbid_epoch; }
+  bool keep_vertex(std::size_t v) const { return m_forbid[v] < m_forbid_epoch; }
 
   // Blocks the transitions that pass through a face the prefix already visited, unless it
   // is the second pass the paper allows (straight, orthogonal to a first straight collapse
@@ -239,7 +238,7 @@ public:
   void new_call()
   {
     if(++m_forbid_epoch >= static_exclusion - shared_window) { // wrapped around: clear once every ~2^32 calls
-      for(Vrecords& r : m_vs) r.f.forbid = 0;
+      std::fill(m_forbid.begin(), m_forbid.end(), 0u);
       m_forbid_epoch = 1;
       mark_static_exclusions();
       stamp_shared_exclusions();
@@ -248,7 +247,7 @@ public:
     }
   }
   // Never lowers a stamp: static and shared exclusions outlast the call.
-  void forbid(std::size_t v) { if(m_vs[v].f.forbid < m_forbid_epoch) m_vs[v].f.forbid = m_forbid_epoch; }
+  void forbid(std::size_t v) { if(m_forbid[v] < m_forbid_epoch) m_forbid[v] = m_forbid_epoch; }
 
   // Shared exclusions (GP_operator_finder::forbid_shifts_in_closings()): stamped with an
   // epoch `shared_window` calls ahead, so that they hold for the calls until then without
@@ -258,7 +257,7 @@ public:
     if(!m_shared.empty()) m_forbid_epoch = m_shared_until; // lifts the old ones at the next call
     m_shared = std::move(vs);
     if(m_forbid_epoch >= static_exclusion - 2 * shared_window) { // keep the window below the static stamp
-      for(Vrecords& r : m_vs) r.f.forbid = 0;
+      std::fill(m_forbid.begin(), m_forbid.end(), 0u);
       m_forbid_epoch = 0;
       mark_static_exclusions();
     }
@@ -266,17 +265,17 @@ public:
   }
   void lift_shared_exclusion(std::size_t v)
   {
-    if(m_shared.empty() || m_vs[v].f.forbid != m_shared_until) return;
-    m_vs[v].f.forbid = 0;
+    if(m_shared.empty() || m_forbid[v] != m_shared_until) return;
+    m_forbid[v] = 0;
     m_lifted.push_back(v);
   }
   void restore_shared_exclusions()
   {
-    for(std::size_t v : m_lifted) m_vs[v].f.forbid = m_shared_until;
+    for(std::size_t v : m_lifted) m_forbid[v] = m_shared_until;
     m_lifted.clear();
   }
   // Excludes `v` from every later search (as the static exclusions).
-  void exclude(std::size_t v) { m_static_ok[v] = 0; m_vs[v].f.forbid = static_exclusion; }
+  void exclude(std::size_t v) { m_static_ok[v] = 0; m_forbid[v] = static_exclusion; }
 
   // The faces visited by the prefix v_0..v_k: visit i is the transition v_i -> v_{i+1}
   // through face(opposite(h_i)).
@@ -1022,12 +1021,12 @@ private:
   {
     m_shared_until = m_forbid_epoch + shared_window;
     for(std::size_t v : m_shared)
-      if(m_vs[v].f.forbid != static_exclusion) m_vs[v].f.forbid = m_shared_until;
+      if(m_forbid[v] != static_exclusion) m_forbid[v] = m_shared_until;
   }
   void mark_static_exclusions()
   {
     for(std::size_t v = 0; v < m_static_ok.size(); ++v)
-      if(!m_static_ok[v]) m_vs[v].f.forbid = static_exclusion;
+      if(!m_static_ok[v]) m_forbid[v] = static_exclusion;
   }
   void new_search_epoch()
   {
@@ -1058,6 +1057,10 @@ private:
   std::vector<Bucket> m_buckets;
   unsigned m_bucket_mask = 0;
   std::vector<std::uint8_t> m_static_ok;
+  // The exclusion stamps (see keep_vertex()), apart from the search records: the shared
+  // exclusions of a helix's closings stamp ~16,000 vertices on fertility, a cache line each
+  // in the records (13 % of its misses of a simulated 1 MB L2), 16 per line here.
+  std::vector<std::uint32_t> m_forbid;
   std::vector<unsigned> m_fv_stamp, m_pe_stamp;
   std::vector<std::uint8_t> m_fv_count, m_pe_count;
   std::vector<std::uint32_t> m_fv_entry, m_pe_entry;
