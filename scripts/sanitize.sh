@@ -23,10 +23,10 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$flags" \
   -DQMS_BUILD_BENCHMARKS=OFF -DQMS_BUILD_EXAMPLES=OFF -DQMS_BUILD_TOOLS=ON > /dev/null
 targets=${SANITIZE_TARGETS:-$(cd test/Quad_mesh_structure && ls test_*.cpp | sed 's/\.cpp$//' | tr '\n' ' ')}
 echo "sanitize: building quad_mesh_structure $targets (-j$jobs)"
-# one target per call: a failing compile names its target
-for t in quad_mesh_structure $targets; do
-  cmake --build "$build" -j"$jobs" --target "$t"
-done
+# All targets in one call: each is one translation unit, so one target per call compiled on one
+# core only (the build took 963-1316 s on CI's 2 cores); a failing compile still names its file.
+# shellcheck disable=SC2086
+cmake --build "$build" -j"$jobs" --target quad_mesh_structure $targets
 echo "sanitize: built in $(( $(date +%s) - start )) s"
 exclude='^consumer_project$|_NOT_BUILT$'
 # Measured under ASan+UBSan (-O1): these two exhaustive GP-operator searches take > 90 s
