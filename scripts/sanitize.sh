@@ -21,12 +21,19 @@ start=$(date +%s)
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DQMS_BUILD_BENCHMARKS=OFF -DQMS_BUILD_EXAMPLES=OFF -DQMS_BUILD_TOOLS=ON > /dev/null
-targets=${SANITIZE_TARGETS:-$(cd test/Quad_mesh_structure && ls test_*.cpp | sed 's/\.cpp$//' | tr '\n' ' ')}
-echo "sanitize: building quad_mesh_structure $targets (-j$jobs)"
-# All targets in one call: each is one translation unit, so one target per call compiled on one
-# core only (the build took 963-1316 s on CI's 2 cores); a failing compile still names its file.
-# shellcheck disable=SC2086
-cmake --build "$build" -j"$jobs" --target quad_mesh_structure $targets
+# Without SANITIZE_TARGETS, everything configured (the CLI, the tools, every test_*) in one
+# call: each target is one translation unit, and CMake's top-level Makefile is .NOTPARALLEL,
+# so naming targets builds them one after another on one core (963-1211 s on CI's 2 cores).
+if [ -n "${SANITIZE_TARGETS:-}" ]; then
+  targets=$SANITIZE_TARGETS
+  echo "sanitize: building quad_mesh_structure $targets (-j$jobs)"
+  for t in quad_mesh_structure $targets; do # one target per call: a failing compile names its target
+    cmake --build "$build" -j"$jobs" --target "$t"
+  done
+else
+  echo "sanitize: building all (-j$jobs)"
+  cmake --build "$build" -j"$jobs"
+fi
 echo "sanitize: built in $(( $(date +%s) - start )) s"
 exclude='^consumer_project$|_NOT_BUILT$'
 # Measured under ASan+UBSan (-O1): these two exhaustive GP-operator searches take > 90 s
