@@ -23,7 +23,7 @@ cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$flags" \
   -DQMS_BUILD_BENCHMARKS=OFF -DQMS_BUILD_EXAMPLES=OFF -DQMS_BUILD_TOOLS=ON > /dev/null
 # Without SANITIZE_TARGETS, everything configured (the CLI, the tools, every test_*) in one
 # call: each target is one translation unit, and CMake's top-level Makefile is .NOTPARALLEL,
-# so naming targets builds them one after another on one core (963-1211 s on CI's 2 cores).
+# so naming targets builds them one after another on one core (a 963-1316 s build on CI).
 if [ -n "${SANITIZE_TARGETS:-}" ]; then
   targets=$SANITIZE_TARGETS
   echo "sanitize: building quad_mesh_structure $targets (-j$jobs)"
