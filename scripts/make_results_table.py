@@ -6,11 +6,13 @@ folder and on generated cubes (side band glued with a shift of 1..4 quads), and 
 Markdown report (default doc/results.md): #Hel, #F, #F in BC for input and output, the paper's
 figures where the model is the same, time, relative Hausdorff distance, scaled Jacobian,
 whether the singular valences were kept, and for FERTILITY the trajectory point closest to
-the paper's output. Python 3 standard library only.
+the paper's output and (--fertility-seeds N) how both its results spread over seeds 0..N-1.
+Python 3 standard library only.
 
 Usage:
   scripts/make_results_table.py [--cli PATH] [--out PATH] [--max-seconds S]
                                 [--meshes NAME ...] [--meshes-dir DIR] [--cube-tool PATH]
+                                [--repeat K] [--fertility-seeds N]
 """
 
 import argparse
@@ -135,6 +137,10 @@ def main():
                     help="optimize every mesh this many times and report the fastest run; the output "
                          "meshes must be byte-identical (this machine's times vary by up to 40 %% from "
                          "one minute to the next)")
+    ap.add_argument("--fertility-seeds", type=int, default=0,
+                    help="also optimize FERTILITY with seeds 0..N-1, with and without --min-faces %d, and "
+                         "report how the results spread (the greedy is chaotic: one seed says little)"
+                         % FERTILITY_PAPER_FACES)
     ap.add_argument("--allow-stale-cli", action="store_true",
                     help="run even if a header or the tool's source is newer than the CLI binary")
     args = ap.parse_args()
@@ -224,6 +230,26 @@ def main():
                 fert_min = json.load(f)
             fert_min["wall"] = wall
         print("%s, %.1f s wall" % ("ok" if rc == 0 else rc, wall), flush=True)
+
+    # FERTILITY over seeds: the final result and the one with the paper's output size as a floor.
+    seed_runs = []  # (seed, final (faces, patches), floored (faces, patches, singular vertices))
+    if fert_path and args.fertility_seeds > 0:
+        print("%-32s" % ("fertility seeds 0-%d" % (args.fertility_seeds - 1)), end=" ", flush=True)
+        start = time.time()
+        for seed in range(args.fertility_seeds):
+            got = []
+            for floor in ([], ["--min-faces", str(FERTILITY_PAPER_FACES)]):
+                out_json = os.path.join(work, "fertility_seed.json")
+                rc, out, err, wall = run([cli, "optimize", fert_path, os.path.join(work, "fertility_seed.off"),
+                                          "--json", out_json, "--quiet", "--seed", str(seed)] + floor + extra,
+                                         args.max_seconds)
+                if rc != 0:
+                    sys.exit("fertility seed %d %s failed (%s): %s" % (seed, " ".join(floor), rc, err.strip()[-200:]))
+                with open(out_json) as f:
+                    o = json.load(f)["output"]
+                got.append((o["faces"], o["base_complex_patches"], o["singular_vertices"]))
+            seed_runs.append((seed, got[0][:2], got[1]))
+        print("ok, %.1f s wall" % (time.time() - start), flush=True)
 
     nproc, cpu, ram = machine()
     commit = git("rev-parse", "HEAD")
@@ -348,6 +374,41 @@ def main():
                      FERTILITY_PAPER_FACES, o["faces"], o["base_complex_patches"], o["singular_vertices"],
                      fert_min["input"]["singular_vertices"], fert_min["operations"], fert_min["wall"],
                      fmt(fert_min["hausdorff_relative"]), fmt(fert_min["min_scaled_jacobian"])))
+        L.append("")
+
+    if seed_runs:
+        n = len(seed_runs)
+        paper_patches = PAPER["fertility_3357q.off"]["output"][2]
+
+        def spread(values):
+            v = sorted(values)
+            median = v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
+            return "%.1f | %s | %d | %d" % (sum(v) / float(n), ("%g" % median), v[0], v[-1])
+        floored = [p for _, _, (f, p, sv) in seed_runs]
+        L.append("## FERTILITY over seeds %d–%d" % (0, n - 1))
+        L.append("")
+        L.append("The greedy is chaotic: the seed (the order in which a helix's correction columns are tried) "
+                 "moves the result more than any setting measured, so one seed says little. The same runs as "
+                 "above with `--seed 0` … `--seed %d`:" % (n - 1))
+        L.append("")
+        L.append("| run | mean | median | min | max |")
+        L.append("|---|--:|--:|--:|--:|")
+        L.append("| default: patches | %s |" % spread([p for _, (f, p), _ in seed_runs]))
+        L.append("| default: quads | %s |" % spread([f for _, (f, p), _ in seed_runs]))
+        L.append("| `--min-faces %d`: patches (paper: %d) | %s |" % (FERTILITY_PAPER_FACES, paper_patches, spread(floored)))
+        L.append("")
+        first = floored[:5]
+        sv_in = fert_min["input"]["singular_vertices"] if fert_min else None
+        kept = all(f >= FERTILITY_PAPER_FACES and sv == sv_in for _, _, (f, p, sv) in seed_runs)
+        L.append("With `--min-faces %d`, **%d of the %d seeds end at or below the paper's %d patches**%s. %s "
+                 "Patches by seed: %s." % (
+                     FERTILITY_PAPER_FACES, sum(1 for p in floored if p <= paper_patches), n, paper_patches,
+                     (" (the best of seeds 0–4, which the test `FertilityBeatsThePapersPointOnBothAxes` "
+                      "checks: %d)" % min(first)) if len(first) == 5 else "",
+                     ("Every run kept at least %d quads and the input's %d singular vertices." % (
+                         FERTILITY_PAPER_FACES, sv_in)) if kept else
+                     "**Not every run kept %d quads and the input's singular vertices.**" % FERTILITY_PAPER_FACES,
+                     ", ".join("%d" % p for p in floored)))
         L.append("")
 
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
