@@ -232,7 +232,7 @@ def main():
         print("%s, %.1f s wall" % ("ok" if rc == 0 else rc, wall), flush=True)
 
     # FERTILITY over seeds: the final result and the one with the paper's output size as a floor.
-    seed_runs = []  # (seed, final (faces, patches), floored (faces, patches, singular vertices))
+    seed_runs = []  # (seed, final (faces, patches), floored (faces, patches, singular vertices in, out))
     if fert_path and args.fertility_seeds > 0:
         print("%-32s" % ("fertility seeds 0-%d" % (args.fertility_seeds - 1)), end=" ", flush=True)
         start = time.time()
@@ -246,8 +246,9 @@ def main():
                 if rc != 0:
                     sys.exit("fertility seed %d %s failed (%s): %s" % (seed, " ".join(floor), rc, err.strip()[-200:]))
                 with open(out_json) as f:
-                    o = json.load(f)["output"]
-                got.append((o["faces"], o["base_complex_patches"], o["singular_vertices"]))
+                    d = json.load(f)
+                o = d["output"]
+                got.append((o["faces"], o["base_complex_patches"], d["input"]["singular_vertices"], o["singular_vertices"]))
             seed_runs.append((seed, got[0][:2], got[1]))
         print("ok, %.1f s wall" % (time.time() - start), flush=True)
 
@@ -384,7 +385,7 @@ def main():
             v = sorted(values)
             median = v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
             return "%.1f | %s | %d | %d" % (sum(v) / float(n), ("%g" % median), v[0], v[-1])
-        floored = [p for _, _, (f, p, sv) in seed_runs]
+        floored = [p for _, _, (f, p, si, so) in seed_runs]
         L.append("## FERTILITY over seeds %d–%d" % (0, n - 1))
         L.append("")
         L.append("The greedy is chaotic: the seed (the order in which a helix's correction columns are tried) "
@@ -398,8 +399,8 @@ def main():
         L.append("| `--min-faces %d`: patches (paper: %d) | %s |" % (FERTILITY_PAPER_FACES, paper_patches, spread(floored)))
         L.append("")
         first = floored[:5]
-        sv_in = fert_min["input"]["singular_vertices"] if fert_min else None
-        kept = all(f >= FERTILITY_PAPER_FACES and sv == sv_in for _, _, (f, p, sv) in seed_runs)
+        sv_in = seed_runs[0][2][2]
+        kept = all(f >= FERTILITY_PAPER_FACES and so == si for _, _, (f, p, si, so) in seed_runs)
         L.append("With `--min-faces %d`, **%d of the %d seeds end at or below the paper's %d patches**%s. %s "
                  "Patches by seed: %s." % (
                      FERTILITY_PAPER_FACES, sum(1 for p in floored if p <= paper_patches), n, paper_patches,
