@@ -22,6 +22,7 @@ import os
 import platform
 import shlex
 import signal
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -65,6 +66,15 @@ def run(cmd, timeout, cwd=None):
             pass
         out, err = p.communicate()
         return "timeout", out, err, time.monotonic() - start
+
+
+def optimize(cli, mesh, out_mesh, out_json, args, timeout):
+    """Runs the CLI's optimize; returns (returncode or 'timeout', stderr, wall seconds, its --json report or None)."""
+    rc, out, err, wall = run([cli, "optimize", mesh, out_mesh, "--json", out_json, "--quiet"] + args, timeout)
+    if rc != 0:
+        return rc, err, wall, None
+    with open(out_json) as f:
+        return rc, err, wall, json.load(f)
 
 
 def machine():
@@ -196,8 +206,7 @@ def main():
         for k in range(max(1, args.repeat)):
             out_mesh = os.path.join(work, "opt_%s_%d.off" % (os.path.splitext(name)[0], k))
             out_json = os.path.join(work, "%s_%d.json" % (name, k))
-            rc, out, err, wall = run([cli, "optimize", path, out_mesh, "--json", out_json, "--quiet"] + extra,
-                                     args.max_seconds)
+            rc, err, wall, o = optimize(cli, path, out_mesh, out_json, extra, args.max_seconds)
             if rc != 0:
                 row["wall"] = wall
                 row["status"] = ("timeout (> %g s)" % args.max_seconds if rc == "timeout"
@@ -209,8 +218,6 @@ def main():
                 first_mesh = data
             elif data != first_mesh:
                 row["status"] = "NOT DETERMINISTIC: run %d wrote another mesh than run 0" % k
-            with open(out_json) as f:
-                o = json.load(f)
             if row["opt"] is None or o["seconds"] < row["opt"]["seconds"]:
                 row["opt"], row["wall"] = o, wall
         print("%s, %.1f s wall" % (row["status"], row["wall"]), flush=True)
@@ -221,35 +228,29 @@ def main():
     fert_path = next((path for name, path in meshes if name == "fertility_3357q.off"), None)
     if fert_path:
         print("%-32s" % ("fertility --min-faces %d" % FERTILITY_PAPER_FACES), end=" ", flush=True)
-        out_json = os.path.join(work, "fertility_min.json")
-        rc, out, err, wall = run([cli, "optimize", fert_path, os.path.join(work, "fertility_min.off"), "--json",
-                                  out_json, "--quiet", "--min-faces", str(FERTILITY_PAPER_FACES)] + extra,
-                                 args.max_seconds)
-        if rc == 0:
-            with open(out_json) as f:
-                fert_min = json.load(f)
+        rc, err, wall, fert_min = optimize(cli, fert_path, os.path.join(work, "fertility_min.off"),
+                                           os.path.join(work, "fertility_min.json"),
+                                           ["--min-faces", str(FERTILITY_PAPER_FACES)] + extra, args.max_seconds)
+        if fert_min:
             fert_min["wall"] = wall
         print("%s, %.1f s wall" % ("ok" if rc == 0 else rc, wall), flush=True)
 
     # FERTILITY over seeds: the final result and the one with the paper's output size as a floor.
-    seed_runs = []  # (seed, final (faces, patches), floored (faces, patches, singular vertices in, out))
+    seed_runs = []  # (final (faces, patches), floored (faces, patches, singular vertices in, out))
     if fert_path and args.fertility_seeds > 0:
         print("%-32s" % ("fertility seeds 0-%d" % (args.fertility_seeds - 1)), end=" ", flush=True)
         start = time.time()
         for seed in range(args.fertility_seeds):
             got = []
             for floor in ([], ["--min-faces", str(FERTILITY_PAPER_FACES)]):
-                out_json = os.path.join(work, "fertility_seed.json")
-                rc, out, err, wall = run([cli, "optimize", fert_path, os.path.join(work, "fertility_seed.off"),
-                                          "--json", out_json, "--quiet", "--seed", str(seed)] + floor + extra,
-                                         args.max_seconds)
+                rc, err, wall, d = optimize(cli, fert_path, os.path.join(work, "fertility_seed.off"),
+                                            os.path.join(work, "fertility_seed.json"),
+                                            ["--seed", str(seed)] + floor + extra, args.max_seconds)
                 if rc != 0:
                     sys.exit("fertility seed %d %s failed (%s): %s" % (seed, " ".join(floor), rc, err.strip()[-200:]))
-                with open(out_json) as f:
-                    d = json.load(f)
                 o = d["output"]
                 got.append((o["faces"], o["base_complex_patches"], d["input"]["singular_vertices"], o["singular_vertices"]))
-            seed_runs.append((seed, got[0][:2], got[1]))
+            seed_runs.append((got[0][:2], got[1]))
         print("ok, %.1f s wall" % (time.time() - start), flush=True)
 
     nproc, cpu, ram = machine()
@@ -382,10 +383,8 @@ def main():
         paper_patches = PAPER["fertility_3357q.off"]["output"][2]
 
         def spread(values):
-            v = sorted(values)
-            median = v[n // 2] if n % 2 else 0.5 * (v[n // 2 - 1] + v[n // 2])
-            return "%.1f | %s | %d | %d" % (sum(v) / float(n), ("%g" % median), v[0], v[-1])
-        floored = [p for _, _, (f, p, si, so) in seed_runs]
+            return "%.1f | %g | %d | %d" % (statistics.mean(values), statistics.median(values), min(values), max(values))
+        floored = [p for _, (f, p, si, so) in seed_runs]
         L.append("## FERTILITY over seeds %d–%d" % (0, n - 1))
         L.append("")
         L.append("The greedy is chaotic: the seed (the order in which a helix's correction columns are tried) "
@@ -394,13 +393,13 @@ def main():
         L.append("")
         L.append("| run | mean | median | min | max |")
         L.append("|---|--:|--:|--:|--:|")
-        L.append("| default: patches | %s |" % spread([p for _, (f, p), _ in seed_runs]))
-        L.append("| default: quads | %s |" % spread([f for _, (f, p), _ in seed_runs]))
+        L.append("| default: patches | %s |" % spread([p for (f, p), _ in seed_runs]))
+        L.append("| default: quads | %s |" % spread([f for (f, p), _ in seed_runs]))
         L.append("| `--min-faces %d`: patches (paper: %d) | %s |" % (FERTILITY_PAPER_FACES, paper_patches, spread(floored)))
         L.append("")
         first = floored[:5]
-        sv_in = seed_runs[0][2][2]
-        kept = all(f >= FERTILITY_PAPER_FACES and so == si for _, _, (f, p, si, so) in seed_runs)
+        sv_in = seed_runs[0][1][2]
+        kept = all(f >= FERTILITY_PAPER_FACES and so == si for _, (f, p, si, so) in seed_runs)
         L.append("With `--min-faces %d`, **%d of the %d seeds end at or below the paper's %d patches**%s. %s "
                  "Patches by seed: %s." % (
                      FERTILITY_PAPER_FACES, sum(1 for p in floored if p <= paper_patches), n, paper_patches,
