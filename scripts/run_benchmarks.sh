@@ -64,7 +64,8 @@ for f in sorted(glob.glob(os.path.join(out, "bench_*.json"))):
         cpu = b["cpu_time"] * scale
         rows[b["name"]] = dict(b, seconds=secs, cpu_seconds=cpu)
         keys = [k for k in ("threads", "quads", "quads_in", "quads_out", "patches", "patches_in", "patches_out",
-                            "operations", "s_per_op", "us_per_quad", "median_us", "p95_us", "peak_MiB")
+                            "operations", "s_per_op", "us_per_quad", "median_us", "p95_us", "peak_MiB",
+                            "ns_per_step", "chase_4MiB_ns")
                 if k in b]
         extra = " ".join("%s=%.4g" % (k, b[k]) for k in keys)
         err = (" ERROR: " + b["error_message"]) if b.get("error_occurred") else ""
@@ -77,7 +78,9 @@ def find(prefix):
 
 print("\n== targets (issue 6) ==")
 def secs(r):
-    return "%.3g s real, %.3g s cpu" % (r["seconds"], r["cpu_seconds"])
+    # With the memory latency of the moment (memory_latency.h): the times drift with it.
+    lat = (", 4 MiB chase %.0f ns" % r["chase_4MiB_ns"]) if "chase_4MiB_ns" in r else ""
+    return "%.3g s real, %.3g s cpu%s" % (r["seconds"], r["cpu_seconds"], lat)
 def line(what, measured, target, ok):
     print("%-46s %-34s %-18s %s" % (what, measured, target,
                                     "-" if ok is None else ("met" if ok else "MISSED")))

@@ -7,8 +7,10 @@
 // Every iteration optimizes a fresh copy of the input; the copy is made with the timer paused.
 // Counters: quads_in/out, patches_in/out, operations, s_per_op (seconds per applied operation,
 // including detection and trial evaluation), s_detect/s_search/s_eval/s_smooth (per-phase
-// seconds of the last iteration), peak_MiB (process high-water mark).
+// seconds of the last iteration), peak_MiB (process high-water mark), chase_4MiB_ns (the
+// machine's memory latency just before the runs, memory_latency.h: the times drift with it).
 #include "bench_support.h"
+#include "memory_latency.h"
 
 #include <CGAL/Quad_mesh_structure/generators.h>
 #include <CGAL/Quad_mesh_structure/optimize_base_complex.h>
@@ -33,6 +35,7 @@ void optimize(benchmark::State& state, const Mesh& input, std::size_t max_ops, u
   QMS::Base_complex_optimization_report report;
   double total_seconds = 0;
   std::size_t total_ops = 0;
+  const double latency = qms_bench::chase_4MiB_ns(); // before the timed loop
   for(auto _ : state) {
     state.PauseTiming();
     std::unique_ptr<Mesh> m(new Mesh(input));
@@ -63,6 +66,7 @@ void optimize(benchmark::State& state, const Mesh& input, std::size_t max_ops, u
   state.counters["s_smooth"] = report.seconds_smoothing;
   state.counters["levels"] = double(report.refinement_levels);
   state.counters["peak_MiB"] = qms_bench::peak_memory_mib();
+  state.counters["chase_4MiB_ns"] = latency;
 }
 
 void BM_Optimizer_Smoke_ShiftedCube(benchmark::State& state)
