@@ -361,6 +361,16 @@ Optimize_result optimize_mesh(Mesh& m, Mesh::Property_map<Mesh::Edge_index, bool
                                                        : (std::numeric_limits<std::size_t>::max)();
   const double w = a.has("--face-loss-weight") ? parse_double(a.get("--face-loss-weight"), "--face-loss-weight") : 0.0;
   const std::size_t min_faces = a.has("--min-faces") ? parse_count(a.get("--min-faces"), "--min-faces") : 0;
+  // --min-faces replaces the ratio (the library takes the larger of the two when both are given).
+  const double min_ratio = a.has("--min-faces") ? 0.0
+                         : a.has("--min-face-ratio") ? parse_double(a.get("--min-face-ratio"), "--min-face-ratio") : 0.7;
+  const double max_growth = a.has("--max-size-growth") ? parse_double(a.get("--max-size-growth"), "--max-size-growth") : 4.0;
+  const double max_hausdorff = a.has("--max-hausdorff") ? parse_double(a.get("--max-hausdorff"), "--max-hausdorff") : 0.01;
+  const unsigned starts = a.has("--starts") ? unsigned(parse_count(a.get("--starts"), "--starts")) : 1u;
+  if(starts == 0) throw Usage_error("--starts takes a positive number");
+  if(!(min_ratio >= 0 && min_ratio <= 1)) throw Usage_error("--min-face-ratio takes a number in [0, 1]");
+  if(!(max_growth > 0)) throw Usage_error("--max-size-growth takes a positive number");
+  if(!(max_hausdorff >= 0)) throw Usage_error("--max-hausdorff takes a number >= 0");
   const unsigned threads = a.has("--threads") ? unsigned(parse_count(a.get("--threads"), "--threads"))
                                               : (std::max)(1u, std::thread::hardware_concurrency());
   if(threads == 0) throw Usage_error("--threads takes a positive number");
@@ -374,8 +384,13 @@ Optimize_result optimize_mesh(Mesh& m, Mesh::Property_map<Mesh::Edge_index, bool
     QMS::parameters::minimum_number_of_faces(min_faces,
     QMS::parameters::number_of_threads(threads,
     QMS::parameters::coarsen_uniform_refinements(!a.has("--no-coarsening"),
-    CGAL::parameters::random_seed(seed).visitor(std::ref(visitor)))))))))));
-  r.hausdorff_relative = QMS::relative_Hausdorff_distance(input, m);
+    QMS::parameters::respect_fidelity_bounds(!a.has("--unbounded"),
+    QMS::parameters::minimum_face_ratio(min_ratio,
+    QMS::parameters::maximum_size_growth(max_growth,
+    QMS::parameters::maximum_hausdorff_distance(max_hausdorff,
+    QMS::parameters::number_of_starts(starts,
+    CGAL::parameters::random_seed(seed).visitor(std::ref(visitor))))))))))))))));
+  r.hausdorff_relative = r.report.output_fidelity.hausdorff_relative;
   r.jacobian = QMS::scaled_jacobian_statistics(m);
   return r;
 }
@@ -398,6 +413,15 @@ Json optimize_json(const Optimize_result& r, bool with_features)
    .set("min_scaled_jacobian", r.jacobian.minimum)
    .set("mean_scaled_jacobian", r.jacobian.mean)
    .set("inverted_quads", r.jacobian.inverted);
+  auto fidelity = [](const QMS::Quad_mesh_fidelity& f) {
+    return Json::object().set("folded_quads", f.folded_quads).set("size_growth_max", f.size_growth_max)
+                         .set("size_growth_p99", f.size_growth_p99).set("hausdorff_relative", f.hausdorff_relative);
+  };
+  j.set("fidelity", Json::object().set("input", fidelity(rep.input_fidelity)).set("output", fidelity(rep.output_fidelity)));
+  j.set("stopped_by", rep.stopped_by);
+  j.set("rejected_by", Json::object().set("folded_quads", rep.rejections[1]).set("size_growth", rep.rejections[2])
+                         .set("hausdorff_distance", rep.rejections[3]).set("minimum_face_ratio", rep.rejections[4])
+                         .set("lookahead_paths", rep.rejected_lookahead_paths));
   Json traj = Json::array();
   for(const auto& t : rep.trajectory)
     traj.push(Json::object().set("operations", t.operations).set("faces", t.faces).set("patches", t.patches));
@@ -418,14 +442,20 @@ void print_optimize(std::ostream& os, const Optimize_result& r)
                                   " times coarsened, " + std::to_string(rep.input.faces >> (2 * rep.refinement_levels)) + " quads)\n"
                                 : std::string())
      << "  operations " << rep.operations << ", " << rep.seconds << " s, Hausdorff " << r.hausdorff_relative
-     << " of the diagonal, scaled Jacobian min " << r.jacobian.minimum << " mean " << r.jacobian.mean << "\n";
+     << " of the diagonal, scaled Jacobian min " << r.jacobian.minimum << " mean " << r.jacobian.mean << "\n"
+     << "  folded quads     " << std::setw(9) << rep.input_fidelity.folded_quads << "  " << std::setw(9) << rep.output_fidelity.folded_quads << "\n"
+     << "  size growth max  " << std::setw(9) << std::setprecision(3) << rep.input_fidelity.size_growth_max << "  " << std::setw(9) << rep.output_fidelity.size_growth_max
+     << "   (p99 " << rep.output_fidelity.size_growth_p99 << ")\n" << std::setprecision(6)
+     << "  stopped by " << rep.stopped_by << "; candidates refused by the bounds: folded quads " << rep.rejections[1]
+     << ", size growth " << rep.rejections[2] << ", distance " << rep.rejections[3] << ", quad floor " << rep.rejections[4] << "\n";
 }
 
 int cmd_optimize(int argc, char** argv)
 {
-  const Args a = parse(argc, argv, 2, {"--repair", "--allow-singularity-merges", "--quiet", "--no-coarsening"},
+  const Args a = parse(argc, argv, 2, {"--repair", "--allow-singularity-merges", "--quiet", "--no-coarsening", "--unbounded"},
                        {"--json", "--feature-angle", "--smoothing-iterations", "--seed", "--max-operations",
-                        "--face-loss-weight", "--min-faces", "--threads"});
+                        "--face-loss-weight", "--min-faces", "--threads", "--max-size-growth", "--max-hausdorff",
+                        "--min-face-ratio", "--starts"});
   if(a.positional.size() != 2) throw Usage_error("optimize takes IN and OUT");
   Mesh m;
   read_mesh(a.positional[0], m, a.has("--repair"));

@@ -8,11 +8,13 @@
 #include <CGAL/Quad_mesh_structure/gp_operator.h>
 #include <CGAL/Quad_mesh_structure/parameters.h>
 #include <CGAL/Quad_mesh_structure/q_helices.h>
+#include <CGAL/Quad_mesh_structure/quad_mesh_fidelity.h>
 #include <CGAL/Quad_mesh_structure/quad_mesh_quality.h>
 #include <CGAL/Quad_mesh_structure/quad_mesh_statistics.h>
 #include <CGAL/Quad_mesh_structure/read_quad_mesh.h>
 #include <CGAL/Quad_mesh_structure/remove_q_helix.h>
 #include <CGAL/Quad_mesh_structure/tangential_smoothing.h>
+#include <CGAL/Quad_mesh_structure/internal/fidelity_monitor.h>
 #include <CGAL/Quad_mesh_structure/internal/parallel_tasks.h>
 #include <CGAL/Quad_mesh_structure/internal/patch_count.h>
 #include <CGAL/Quad_mesh_structure/internal/uniform_refinement.h>
@@ -79,6 +81,19 @@ struct Base_complex_optimization_report
   struct Trajectory_point { std::size_t operations, faces, patches; };
   /// (operations, faces, patches) after every applied operator, starting with the input
   std::vector<Trajectory_point> trajectory;
+  /// the bound figures of the input and of the returned mesh, both against the input (the
+  /// input's distance is 0 and its size growth at most 1)
+  Quad_mesh_fidelity input_fidelity, output_fidelity;
+  /// why the search ended: `no_improving_operator`, `maximum_number_of_operations`, the
+  /// bound that refused most of the last round's improving candidates (`folded_quads`,
+  /// `size_growth`, `hausdorff_distance`, `minimum_face_ratio`), or `final_check` (the whole
+  /// result failed the bounds and the input was returned)
+  std::string stopped_by;
+  /// candidates refused, by bound: [1] folded quads, [2] size growth, [3] Hausdorff distance,
+  /// [4] the quad floor (`minimum_face_ratio` or `minimum_number_of_faces`)
+  std::array<std::size_t, 5> rejections{};
+  /// look-ahead paths dropped because the mesh they led to was outside the bounds
+  std::size_t rejected_lookahead_paths = 0;
   /// \var output
   /// the figures of the returned mesh
   /// \var output_q_helices
@@ -698,9 +713,12 @@ public:
   // `positions_ready` is called once the round has detected and matched its helices and
   // built its layout, before anything reads or writes a position of `m` (the last round's
   // smoothing may run until then: those steps read the connectivity only).
+  // `accept(op)` has the last word on an improving candidate (the bounds): a candidate it
+  // refuses leaves the pool and the next best is taken.
   std::size_t pooled_round(Mesh& m, std::size_t patches, std::size_t operations, std::uint32_t seed,
                            Q_helix_detection_result<Mesh>& detection,
-                           const std::function<void()>& positions_ready = std::function<void()>())
+                           const std::function<void()>& positions_ready,
+                           const std::function<bool(const GP_operator<Mesh>&)>& accept)
   {
     const std::size_t npos = (std::numeric_limits<std::size_t>::max)();
     CGAL::Real_timer timer;
@@ -911,13 +929,17 @@ public:
     // Lazy selection (below). Protections are those of the current helices: the loops' (one
     // mask) and, per helix, a list of the sides of the wound helices outside its bundle. (A
     // mask per helix is 2652 x 370 KB, about 1 GB, on the 92,628-quad dragon.)
+    std::vector<std::size_t> below_face_floor; // by lane: entries dropped for the quad floor
     // Re-evaluates `p` on the current mesh (in `lane`; its protection sorted already unless
     // this round's search found it).
     auto refresh_on = [&](Pooled& p, std::size_t lane, std::size_t& evaluations) {
       const std::size_t hi = records_[p.helix].current;
       p.evaluated_at = operations;
-      p.alive = (p.counted_at == operations || !shifts_protected(p.e.op, protected_loops, protection[hi])) &&
-                lane_mesh(lane).number_of_faces() >= settings_.minimum_faces + p.e.op.predicted_removed_faces;
+      p.alive = p.counted_at == operations || !shifts_protected(p.e.op, protected_loops, protection[hi]);
+      if(p.alive && lane_mesh(lane).number_of_faces() < settings_.minimum_faces + p.e.op.predicted_removed_faces) {
+        p.alive = false;
+        ++below_face_floor[lane];
+      }
       if(p.alive && p.counted_at == operations) { // counted by its search, on this state
         ++evaluations;
         p.counted_at = npos;
@@ -940,10 +962,12 @@ public:
       protect_all(his);
       const std::size_t n_lanes = prepare_lanes(todo.size());
       std::vector<std::size_t> evaluations(n_lanes, 0);
+      below_face_floor.assign(n_lanes, 0);
       internal::run_parallel_tasks(todo.size(), n_lanes, [&](std::size_t k, std::size_t lane) {
         refresh_on(pool_[todo[k]], lane, evaluations[lane]);
       });
       for(std::size_t e : evaluations) report_.candidates_evaluated += e;
+      for(std::size_t e : below_face_floor) face_floor_rejections_ += e;
       for(std::size_t i : todo)
         if(pool_[i].alive) evaluated.push_back(i);
       evaluation_timer.stop();
@@ -973,8 +997,9 @@ public:
           if(p.alive) heap.push(key(i));
           continue;
         }
-        if(is_improving(p.e)) chosen = i;
-        break;
+        if(!is_improving(p.e)) break;
+        if(accept(p.e.op)) { chosen = i; break; }
+        p.alive = false; // outside the bounds: the next best
       }
     };
     select();
@@ -1006,9 +1031,15 @@ public:
       for(std::size_t i = 0; i < pool_.size(); ++i)
         if(pool_[i].alive && pool_[i].evaluated_at != operations) stale.push_back(i);
       refresh_all(stale);
+      std::vector<std::size_t> improving;
       for(std::size_t i = 0; i < pool_.size(); ++i)
-        if(pool_[i].alive && is_improving(pool_[i].e) && (chosen == npos || pool_[i].e.score > pool_[chosen].e.score))
-          chosen = i;
+        if(pool_[i].alive && is_improving(pool_[i].e)) improving.push_back(i);
+      std::stable_sort(improving.begin(), improving.end(),
+                       [&](std::size_t a, std::size_t b) { return pool_[a].e.score > pool_[b].e.score; });
+      for(std::size_t i : improving) {
+        if(accept(pool_[i].e.op)) { chosen = i; break; }
+        pool_[i].alive = false;
+      }
     }
     lanes_.clear(); // the copies describe this round's mesh only
     for(std::size_t i : evaluated)
@@ -1072,9 +1103,10 @@ public:
   // everything applied this round (so the round's helices still describe their
   // surroundings), trial-executed on the current mesh and applied if they still improve.
   // `applied(i)` is called after each, on the garbage-collected mesh.
-  template <class Applied>
+  // `accept(op)` has the last word, as in pooled_round().
+  template <class Applied, class Accept>
   void apply_disjoint(Mesh& m, std::size_t& patches, std::size_t operations, std::size_t max_ops,
-                      const Applied& applied)
+                      const Applied& applied, const Accept& accept)
   {
     if(blocked_.empty()) // a small mesh (see apply_pooled())
       return;
@@ -1118,12 +1150,17 @@ public:
       c.info.faces_before = m.number_of_faces();
       c.info.patches_after = after;
       c.info.removed_faces = r.removed_faces;
-      if(!is_improving(c)) {
-        finder->rollback();
+      finder->rollback();
+      if(!is_improving(c))
+        continue;
+      if(!accept(c.op)) {
+        pool_[i].alive = false;
         continue;
       }
-      // The trial is the execution execute_gp_operator() would do (same mesh, flags and
-      // checks): kept instead of rolled back and done again with a new context.
+      // Executed again (accept() worked on a copy), as execute_gp_operator() would (same
+      // mesh, flags and checks).
+      if(!finder->trial(c.op.steps, long(c.op.predicted_removed_faces), true))
+        throw std::logic_error("optimize_base_complex: an accepted operator did not execute again");
       for(std::size_t w : around) blocked_[w] = touched_[w] = 1;
       finder->commit(m);
       finder.reset(); // its flags describe the mesh before the operator
@@ -1337,6 +1374,9 @@ private:
   std::vector<std::uint32_t> votes_;      // match_helices(), by record
   unsigned match_epoch_ = 0;
   bool whole_mesh_changed_ = false;
+public:
+  std::size_t face_floor_rejections_ = 0; // candidates dropped because of the quad floor
+private:
   Patch_counter<Point> patch_counter_;
   Patch_layout<Point> layout_;                       // of the round's mesh (pooled_round())
   Incremental_patch_counter<Point> incremental_counter_;
@@ -1345,6 +1385,97 @@ private:
 } // namespace internal
 
 namespace internal {
+
+// The quad floor: `minimum_number_of_faces` alone if only it is given, otherwise the larger of
+// it and `minimum_face_ratio` of the input's quads (while the bounds are on).
+template <class NamedParameters>
+std::size_t minimum_faces_of(const NamedParameters& np, std::size_t input_faces)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const std::size_t given = choose_parameter(get_parameter(np, internal_np::minimum_number_of_faces), std::size_t(0));
+  const bool has_given = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::minimum_number_of_faces_t>::value;
+  const bool has_ratio = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::minimum_face_ratio_t>::value;
+  if((has_given && !has_ratio) || !choose_parameter(get_parameter(np, internal_np::respect_fidelity_bounds), true))
+    return given;
+  const double ratio = choose_parameter(get_parameter(np, internal_np::minimum_face_ratio), 0.7);
+  return (std::max)(given, std::size_t(std::ceil((std::max)(0., ratio) * double(input_faces) - 1e-9)));
+}
+
+template <class Point, class NamedParameters>
+typename Fidelity_monitor<Point>::Bounds fidelity_bounds_of(const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typename Fidelity_monitor<Point>::Bounds b;
+  b.enabled = choose_parameter(get_parameter(np, internal_np::respect_fidelity_bounds), true);
+  b.maximum_size_growth = choose_parameter(get_parameter(np, internal_np::maximum_size_growth), 4.0);
+  b.maximum_hausdorff_distance = choose_parameter(get_parameter(np, internal_np::maximum_hausdorff_distance), 0.01);
+  return b;
+}
+
+// Adds `rings` rings of faces around the vertices flagged in `flags` (by vertex index).
+template <class Mesh>
+void grow_vertex_flags(const Mesh& m, std::vector<char>& flags, std::size_t rings)
+{
+  flags.resize(m.num_vertices(), 0);
+  for(std::size_t k = 0; k < rings; ++k) {
+    std::vector<char> grown = flags;
+    for(auto f : m.faces()) {
+      bool touches = false;
+      for(auto v : vertices_around_face(m.halfedge(f), m)) touches = touches || flags[std::size_t(v)];
+      if(touches)
+        for(auto v : vertices_around_face(m.halfedge(f), m)) grown[std::size_t(v)] = 1;
+    }
+    flags.swap(grown);
+  }
+}
+
+// Collects the garbage of `m`; returns `flags` (by vertex index before) renumbered.
+template <class Mesh>
+std::vector<char> collect_garbage_keeping_flags(Mesh& m, std::vector<char> flags)
+{
+  flags.resize(m.num_vertices(), 0);
+  for(std::size_t i = 0; i < flags.size(); ++i)
+    if(flags[i] && m.is_removed(typename Mesh::Vertex_index(typename Mesh::size_type(i)))) flags[i] = 0;
+  std::vector<char> out(m.number_of_vertices(), 0);
+  auto remap = [&](const auto& vmap, const auto&, const auto&) {
+    for(std::size_t i = 0; i < flags.size(); ++i)
+      if(flags[i]) out[std::size_t(vmap[typename Mesh::Vertex_index(typename Mesh::size_type(i))])] = 1;
+  };
+  m.collect_garbage(remap);
+  return out;
+}
+
+// Whether `a` and `b` have the same elements and incidences, index for index.
+template <class Mesh>
+bool same_connectivity(const Mesh& a, const Mesh& b)
+{
+  if(a.num_vertices() != b.num_vertices() || a.num_halfedges() != b.num_halfedges() || a.num_faces() != b.num_faces() ||
+     a.has_garbage() || b.has_garbage())
+    return false;
+  for(auto h : a.halfedges())
+    if(a.target(h) != b.target(h) || a.next(h) != b.next(h) || a.face(h) != b.face(h)) return false;
+  return true;
+}
+
+// The input's own figures: its folded quads and size growth (at most 1), distance 0.
+template <class Point, class Mesh>
+Quad_mesh_fidelity size_figures(const Fidelity_reference<Point>& reference, const Mesh& m)
+{
+  Quad_mesh_fidelity r;
+  std::vector<double> growth;
+  for(auto f : m.faces()) {
+    const auto p = quad_corners(f, m);
+    r.folded_quads += is_folded_quad(p) ? 1 : 0;
+    growth.push_back(reference.growth(p));
+  }
+  if(!growth.empty()) {
+    r.size_growth_max = *std::max_element(growth.begin(), growth.end());
+    r.size_growth_p99 = percentile(growth, 99);
+  }
+  return r;
+}
 
 // The optimizer's input check (Invalid_quad_mesh before anything changes), then the garbage
 // collection every later step assumes.
@@ -1409,6 +1540,8 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
   auto remove_own_maps = [&]() {
     pm.remove_property_map(features);
     pm.remove_property_map(constrained);
+    auto uid = pm.template property_map<typename Mesh::Face_index, std::uint32_t>("f:qms_fidelity_uid");
+    if(uid.second) pm.remove_property_map(uid.first); // (Fidelity_monitor's)
     if(user_points) { // results to the user's map (which may be pm's own points), own points back
       std::vector<Point> result;
       result.reserve(pm.number_of_vertices());
@@ -1431,43 +1564,88 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
     std::size_t patches = report.input.base_complex.number_of_patches;
     // The best state so far: `pm` itself while its last round improved (every operator
     // applied outside the look-ahead removes patches), copied only before a look-ahead path
-    // may leave it (a copy per round was 0.1-0.2 s of dragon's serial time).
+    // may leave it.
     std::unique_ptr<Mesh> best_copy;
     std::size_t best_patches = patches, best_operations = 0;
     report.trajectory.push_back({0, pm.number_of_faces(), patches});
     const std::size_t input_faces = pm.number_of_faces();
-    CGAL::Real_timer timer;
     typedef internal::Base_complex_optimizer<Point, std::remove_reference_t<decltype(visitor)> > Optimizer;
     typename Optimizer::Settings settings;
     settings.allow_merges = allow_merges;
     settings.face_weight = choose_parameter(get_parameter(np, internal_np::face_loss_weight), 0.0);
     settings.seed = seed;
-    settings.minimum_faces = choose_parameter(get_parameter(np, internal_np::minimum_number_of_faces), std::size_t(0));
+    settings.minimum_faces = internal::minimum_faces_of(np, input_faces);
     settings.goal_directed = input_faces >= settings.goal_directed_from_faces;
     settings.threads = (std::max)(std::size_t(1), std::size_t(choose_parameter(get_parameter(np, internal_np::number_of_threads), 1u)));
     Optimizer optimizer(settings, visitor, report);
     std::set<std::vector<long> > visited; // states the look-ahead went through
 
-    // A round's smoothing moves positions only, so with more than one thread it runs while
-    // the next round detects and matches its helices (which read the connectivity only);
-    // finish_round() waits for it, then keeps the best state and reports the progress of
-    // the round it ended. (Fertility: 94 % of the search time runs on both cores, and the
-    // smoothing was 11 % of the wall time, serial; on dragon it overlaps detection and
-    // matching, 20 % of the instructions, serial as well.)
-    internal::Background_task smoothing_task;
-    double smoothing_seconds = 0;
-    std::function<void()> finish_round; // what is left of the last round, if anything
-    auto end_round = [&]() {
-      if(!finish_round) return;
-      const std::function<void()> f = std::move(finish_round);
-      finish_round = nullptr;
-      f();
+    // The bounds (on by default): every candidate chosen is executed on a copy of the mesh
+    // and smoothed around its path there, and applied only if that copy is still within
+    // them, measured on the region it changed.
+    const auto bounds = internal::fidelity_bounds_of<Point>(np);
+    const Fidelity_reference<Point> fidelity_reference(input_snapshot);
+    internal::Fidelity_monitor<Point> monitor(fidelity_reference, bounds, pm);
+    const auto smoothing_np = [smoothing](Mesh& m) {
+      return parameters::edge_is_feature_map(Optimizer::features(m),
+               CGAL::parameters::vertex_is_constrained_map(Optimizer::constrained(m)).number_of_iterations(smoothing));
     };
-
+    std::unique_ptr<Mesh> accepted;                       // the copy of the last accepted candidate
+    typename internal::Fidelity_monitor<Point>::Verdict accepted_verdict;
+    std::array<std::size_t, 5> round_rejections{};        // by internal::Fidelity_bound
+    auto accept = [&](const GP_operator<Mesh>& op) -> bool {
+      CGAL::Real_timer t;
+      t.start();
+      std::vector<char> region(pm.num_vertices(), 0);
+      Optimizer::block_around(pm, op, region);
+      internal::grow_vertex_flags(pm, region, 2);
+      std::unique_ptr<Mesh> trial(new Mesh(pm));
+      if(!execute_gp_operator(*trial, op, optimizer.gp_parameters(*trial)))
+        return false; // (cannot differ from its trial execution; kept as a guard)
+      std::vector<char> region_after = internal::collect_garbage_keeping_flags(*trial, region);
+      if(smoothing > 0)
+        internal::smooth_tangentially_some(*trial, reference, smoothing_np(*trial), &region_after);
+      auto verdict = monitor.check(pm, region, *trial, region_after);
+      t.stop();
+      report.seconds_smoothing += t.time();
+      if(!verdict) {
+        ++round_rejections[std::size_t(verdict.failed)];
+        return false;
+      }
+      accepted = std::move(trial);
+      accepted_verdict = std::move(verdict);
+      return true;
+    };
+    // After the accepted operator was applied to pm (and its garbage collected, as on the
+    // copy): pm takes the copy's smoothed positions, the monitor its figures.
+    auto take_accepted = [&]() {
+      if(!accepted || !internal::same_connectivity(pm, *accepted))
+        throw std::logic_error("optimize_base_complex: the applied operator differs from the accepted one");
+      auto uid = internal::Fidelity_monitor<Point>::uids(pm), accepted_uid = internal::Fidelity_monitor<Point>::uids(*accepted);
+      for(Vertex_index v : pm.vertices()) pm.point(v) = accepted->point(v);
+      for(auto f : pm.faces()) uid[f] = accepted_uid[f];
+      monitor.commit(accepted_verdict);
+      accepted.reset();
+    };
+    // A whole-mesh check (after changes made without accept(): the look-ahead).
+    auto within_bounds = [&](const Quad_mesh_fidelity& f) {
+      return !bounds.enabled ||
+             ((!bounds.no_new_folded_quads || f.folded_quads <= fidelity_reference.folded_quads()) &&
+              f.size_growth_max <= bounds.maximum_size_growth &&
+              f.hausdorff_relative <= bounds.maximum_hausdorff_distance);
+    };
+    auto applied = [&](const GP_operator<Mesh>& o, const Base_complex_optimization_candidate& c) {
+      take_accepted();
+      ++report.operations;
+      patches = c.patches_after;
+      report.trajectory.push_back({report.operations, pm.number_of_faces(), patches});
+      visitor.on_operator_applied(o, c);
+    };
+    std::size_t last_round_floor = 0;
+    bool stopped_by_operations = false;
     for(;;) {
       Q_helix_detection_result<Mesh> detection;
       if(report.operations >= max_ops) {
-        end_round();
         // Detection only, for the report.
         detection = detect_q_helices(pm);
         visitor.on_helices_detected(detection);
@@ -1476,11 +1654,16 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
         report.output_q_helices = detection.helices.size();
         ++report.rounds;
         report.reached_maximum_number_of_operations = !detection.helices.empty();
+        stopped_by_operations = true;
         break;
       }
-      const std::size_t chosen = optimizer.pooled_round(pm, patches, report.operations,
-                                                        seed, detection, end_round);
-      end_round(); // (pooled_round() did, unless it threw)
+      round_rejections.fill(0);
+      const std::size_t floor_before = optimizer.face_floor_rejections_;
+      const std::size_t chosen = optimizer.pooled_round(pm, patches, report.operations, seed, detection,
+                                                        std::function<void()>(), accept);
+      last_round_floor = optimizer.face_floor_rejections_ - floor_before;
+      for(std::size_t b = 1; b < round_rejections.size(); ++b) report.rejections[b] += round_rejections[b];
+      report.rejections[std::size_t(internal::Fidelity_bound::face_ratio)] += last_round_floor;
       if(report.rounds == 0)
         report.input_q_helices = detection.helices.size();
       report.output_q_helices = detection.helices.size();
@@ -1491,16 +1674,11 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
         const GP_operator<Mesh> op = optimizer.pooled(chosen).e.op;
         const Base_complex_optimization_candidate info = optimizer.pooled(chosen).e.info;
         optimizer.collect_garbage(pm);
-        auto applied = [&](const GP_operator<Mesh>& o, const Base_complex_optimization_candidate& c) {
-          ++report.operations;
-          patches = c.patches_after;
-          report.trajectory.push_back({report.operations, pm.number_of_faces(), patches});
-          visitor.on_operator_applied(o, c);
-        };
         applied(op, info);
         // Large meshes: more operators this round, away from those applied (one helix
-        // detection and one smoothing for several operators).
-        optimizer.apply_disjoint(pm, patches, report.operations, max_ops, applied);
+        // detection for several operators).
+        optimizer.apply_disjoint(pm, patches, report.operations, max_ops, applied, accept);
+        optimizer.take_smoothing_region(pm, 0); // (smoothed in accept() already)
       } else {
         // Stuck: look for lossless operators through worse states to a better one.
         if(input_faces >= settings.lookahead_below_faces)
@@ -1526,23 +1704,22 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
         }
         optimizer.clear_pool(); // the replay renumbered the mesh
         (void)found;
-      }
-      {
-        // Only around the operators of this round (the rest of the mesh did not change;
-        // nothing combinatorial depends on the positions); the final pass smooths everything.
-        std::shared_ptr<const std::vector<char> > region =
-          std::make_shared<const std::vector<char> >(optimizer.take_smoothing_region(pm, 2));
-        smoothing_task.start([&pm, &reference, &features, &constrained, &smoothing_seconds, smoothing, region]() {
-          CGAL::Real_timer smoothing_timer;
-          smoothing_timer.start();
-          if(smoothing > 0)
-            internal::smooth_tangentially_some(pm, reference, parameters::edge_is_feature_map(features,
-                                                 CGAL::parameters::vertex_is_constrained_map(constrained)
-                                                   .number_of_iterations(smoothing)),
-                                               region->empty() ? nullptr : region.get());
-          smoothing_timer.stop();
-          smoothing_seconds = smoothing_timer.time();
-        }, settings.threads > 1);
+        CGAL::Real_timer t;
+        t.start();
+        if(smoothing > 0)
+          smooth_tangentially(pm, reference, smoothing_np(pm));
+        // The path was not checked step by step: the whole mesh is, and the search stops
+        // here (the best state is returned) if it left the bounds.
+        if(bounds.enabled) {
+          const Quad_mesh_fidelity f = compute_quad_mesh_fidelity(fidelity_reference, pm, 1. / 400, settings.threads > 1);
+          t.stop();
+          report.seconds_smoothing += t.time();
+          if(!within_bounds(f)) {
+            ++report.rejected_lookahead_paths;
+            break;
+          }
+          monitor.restart(pm);
+        }
       }
       Base_complex_optimization_progress progress;
       progress.round = report.rounds;
@@ -1550,23 +1727,27 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
       progress.faces = pm.number_of_faces();
       progress.patches = patches;
       progress.q_helices = detection.helices.size();
-      const std::size_t round_patches = patches, round_operations = report.operations;
-      finish_round = [&, progress, round_patches, round_operations]() mutable {
-        smoothing_task.join();
-        report.seconds_smoothing += smoothing_seconds;
-        if(round_patches < best_patches) {
-          best_copy.reset(); // pm is the best state
-          best_patches = round_patches;
-          best_operations = round_operations;
-        }
-        progress.best_patches = best_patches;
-        progress.seconds = total.time();
-        visitor.on_progress(progress);
-      };
-      if(settings.threads <= 1)
-        end_round();
+      if(patches < best_patches) {
+        best_copy.reset(); // pm is the best state
+        best_patches = patches;
+        best_operations = report.operations;
+      }
+      progress.best_patches = best_patches;
+      progress.seconds = total.time();
+      visitor.on_progress(progress);
     }
-    end_round();
+    // Why the search ended: the operator bound, the bound that refused the last round's
+    // improving candidates most often, or nothing improving left.
+    {
+      std::size_t most = 0;
+      report.stopped_by = stopped_by_operations ? "maximum_number_of_operations" : "no_improving_operator";
+      if(!stopped_by_operations) {
+        std::array<std::size_t, 5> last = round_rejections;
+        last[std::size_t(internal::Fidelity_bound::face_ratio)] = last_round_floor;
+        for(std::size_t b = 1; b < last.size(); ++b)
+          if(last[b] > most) { most = last[b]; report.stopped_by = internal::fidelity_bound_name(internal::Fidelity_bound(b)); }
+      }
+    }
     if(best_operations != report.operations) {
       if(!best_copy)
         throw std::logic_error("optimize_base_complex: the best state was not kept");
@@ -1575,11 +1756,32 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
       while(!report.trajectory.empty() && report.trajectory.back().operations > best_operations)
         report.trajectory.pop_back();
     }
-    timer.reset(); timer.start();
-    if(smoothing > 0 && report.operations > 0)
+    CGAL::Real_timer timer;
+    timer.start();
+    if(smoothing > 0 && report.operations > 0) {
+      // The final relaxation everywhere, kept only if the whole mesh is still within the
+      // bounds; otherwise the state before it, and if even that fails (the region checks
+      // sample less densely), the input.
+      std::unique_ptr<Mesh> unsmoothed(bounds.enabled ? new Mesh(pm) : nullptr);
       smooth_tangentially(pm, reference, parameters::edge_is_feature_map(features,
                             CGAL::parameters::vertex_is_constrained_map(constrained)
                               .number_of_iterations(2 * smoothing)));
+      report.output_fidelity = compute_quad_mesh_fidelity(fidelity_reference, pm, 1. / 400, settings.threads > 1);
+      if(unsmoothed && !within_bounds(report.output_fidelity)) {
+        internal::restore_in_place(pm, *unsmoothed);
+        report.output_fidelity = compute_quad_mesh_fidelity(fidelity_reference, pm, 1. / 400, settings.threads > 1);
+        if(!within_bounds(report.output_fidelity)) {
+          internal::restore_in_place(pm, input_snapshot);
+          report.operations = 0;
+          report.trajectory.resize(1);
+          report.stopped_by = "final_check";
+          report.output_fidelity = compute_quad_mesh_fidelity(fidelity_reference, pm, 1. / 400, settings.threads > 1);
+        }
+      }
+    } else {
+      report.output_fidelity = compute_quad_mesh_fidelity(fidelity_reference, pm, 1. / 400, settings.threads > 1);
+    }
+    report.input_fidelity = internal::size_figures(fidelity_reference, input_snapshot);
     timer.stop();
     report.seconds_smoothing += timer.time();
     report.output = compute_quad_mesh_statistics(pm, parameters::edge_is_feature_map(features));
@@ -1776,8 +1978,7 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
     auto user_constrained = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
                                              CGAL::Constant_property_map<Vertex_index, bool>(false));
     const bool coarsen = choose_parameter(get_parameter(np, internal_np::coarsen_uniform_refinements), true);
-    const std::size_t min_faces =
-      choose_parameter(get_parameter(np, internal_np::minimum_number_of_faces), std::size_t(0));
+    const std::size_t min_faces = internal::minimum_faces_of(np, pm.number_of_faces());
     const unsigned int smoothing =
       choose_parameter(get_parameter(np, internal_np::number_of_smoothing_iterations), 2u);
 

@@ -25,6 +25,11 @@ enum face_loss_weight_t { face_loss_weight };
 enum minimum_number_of_faces_t { minimum_number_of_faces };
 enum number_of_threads_t { number_of_threads };
 enum coarsen_uniform_refinements_t { coarsen_uniform_refinements };
+enum respect_fidelity_bounds_t { respect_fidelity_bounds };
+enum maximum_size_growth_t { maximum_size_growth };
+enum maximum_hausdorff_distance_t { maximum_hausdorff_distance };
+enum minimum_face_ratio_t { minimum_face_ratio };
+enum number_of_starts_t { number_of_starts };
 } // namespace internal_np
 
 /// \ingroup PkgQuadMeshStructureNamedParameters
@@ -100,6 +105,30 @@ CGAL_QMS_NAMED_PARAMETER(number_of_threads_t, number_of_threads)
 /// `bool`: the optimizer works on the coarsest mesh a uniform refinement (quads split into
 /// four, as by Catmull-Clark subdivision) refines, and refines the result back. Default: `true`.
 CGAL_QMS_NAMED_PARAMETER(coarsen_uniform_refinements_t, coarsen_uniform_refinements)
+
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// `bool`: whether the optimizer keeps every output within its fidelity bounds (no new
+/// folded quads, `maximum_size_growth`, `maximum_hausdorff_distance`, `minimum_face_ratio`).
+/// `false` turns all four off; the search is the same. Default: `true`.
+CGAL_QMS_NAMED_PARAMETER(respect_fidelity_bounds_t, respect_fidelity_bounds)
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// `double`: no output quad is larger than this times the input's local quad area there (the
+/// largest of the area of the input quad with the nearest centroid, the mean area of the 8
+/// nearest and the input's median quad area). Default: `4`.
+CGAL_QMS_NAMED_PARAMETER(maximum_size_growth_t, maximum_size_growth)
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// `double`: the largest two-sided Hausdorff distance between input and output surfaces, as
+/// a fraction of the input's bounding-box diagonal. Default: `0.01`.
+CGAL_QMS_NAMED_PARAMETER(maximum_hausdorff_distance_t, maximum_hausdorff_distance)
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// `double`: the output keeps at least this fraction of the input's quads
+/// (`minimum_number_of_faces` replaces it when given). Default: `0.7`.
+CGAL_QMS_NAMED_PARAMETER(minimum_face_ratio_t, minimum_face_ratio)
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// `unsigned int`: independent greedy runs (each with its own seed, derived from
+/// `random_seed`); the best result within the bounds is returned. The result does not depend
+/// on the number of threads. Default: `1`.
+CGAL_QMS_NAMED_PARAMETER(number_of_starts_t, number_of_starts)
 
 #undef CGAL_QMS_NAMED_PARAMETER
 

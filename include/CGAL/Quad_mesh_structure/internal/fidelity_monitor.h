@@ -1,0 +1,276 @@
+// The optimizer's bound check for one candidate operator: folded quads, size growth and the
+// two-sided Hausdorff distance, measured on the region the operator (and its smoothing)
+// changed only, against figures kept for the rest of the mesh.
+#ifndef CGAL_QUAD_MESH_STRUCTURE_INTERNAL_FIDELITY_MONITOR_H
+#define CGAL_QUAD_MESH_STRUCTURE_INTERNAL_FIDELITY_MONITOR_H
+
+#include <CGAL/Quad_mesh_structure/quad_mesh_fidelity.h>
+
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+#include <cstdint>
+
+namespace CGAL {
+namespace Quad_mesh_structure {
+namespace internal {
+
+/// Which bound a candidate broke (none: within all of them).
+enum class Fidelity_bound { none, folded_quads, size_growth, hausdorff_distance, face_ratio };
+
+inline const char* fidelity_bound_name(Fidelity_bound b)
+{
+  switch(b) {
+    case Fidelity_bound::folded_quads: return "folded_quads";
+    case Fidelity_bound::size_growth: return "size_growth";
+    case Fidelity_bound::hausdorff_distance: return "hausdorff_distance";
+    case Fidelity_bound::face_ratio: return "minimum_face_ratio";
+    default: return "none";
+  }
+}
+
+// The current mesh's distance to the input is kept as two halves: from the input, one figure
+// per input sample point (with the closest point of the current mesh), updated where an
+// operator changed the mesh; towards the input, only the changed faces are measured (every
+// other face was within the bound before and did not move).
+template <class Point>
+class Fidelity_monitor
+{
+  typedef CGAL::Surface_mesh<Point> Mesh;
+  typedef typename Mesh::Vertex_index Vertex_index;
+  typedef typename Mesh::Face_index Face_index;
+  typedef Fidelity_kernel<Point> K;
+  typedef typename K::Triangle_3 Triangle;
+  typedef typename std::vector<Triangle>::const_iterator Triangle_iterator;
+  typedef CGAL::AABB_triangle_primitive<K, Triangle_iterator> Primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> > Tree;
+
+public:
+  struct Bounds
+  {
+    bool enabled = true;
+    double maximum_size_growth = 4;
+    double maximum_hausdorff_distance = 0.01; // relative to the input's diagonal
+    bool no_new_folded_quads = true;
+  };
+  // A candidate's verdict and, if it passed, what commit() records.
+  struct Verdict
+  {
+    Fidelity_bound failed = Fidelity_bound::none;
+    std::size_t folded_after = 0;
+    std::vector<std::size_t> samples; // input samples whose closest face changed ...
+    std::vector<double> distances;    // ... their new distances ...
+    std::vector<std::uint32_t> owners; // ... and the uids of their new closest faces
+    std::uint32_t next_uid = 0;
+    explicit operator bool() const { return failed == Fidelity_bound::none; }
+  };
+  typedef typename Mesh::template Property_map<Face_index, std::uint32_t> Uid_map;
+  static Uid_map uids(Mesh& m) { return m.template property_map<Face_index, std::uint32_t>("f:qms_fidelity_uid").first; }
+  static Uid_map uids(const Mesh& m) { return uids(const_cast<Mesh&>(m)); }
+
+  // `reference` is the input, `m` the current mesh, the input itself (same face indices):
+  // `m` gets a face property, a uid per face that follows every garbage collection, so that
+  // the samples of the input know which face of the current mesh is closest to them.
+  Fidelity_monitor(const Fidelity_reference<Point>& reference, const Bounds& bounds, Mesh& m)
+    : reference_(reference), bounds_(bounds)
+  {
+    // The checks keep 10 % of the distance bound as a margin against their sampling: the
+    // final whole-mesh check (denser) then finds the result within the bound.
+    limit_ = 0.9 * bounds_.maximum_hausdorff_distance * reference_.diagonal();
+    spacing_ = reference_.diagonal() / 400.;
+    auto uid = m.template add_property_map<Face_index, std::uint32_t>("f:qms_fidelity_uid", 0).first;
+    // Samples of the input: each quad's corners, edge midpoints and centre (the final check
+    // samples densely; where the input is far from the output is mostly at its corners and
+    // creases).
+    for(Face_index f : m.faces()) {
+      uid[f] = next_uid_++;
+      const auto p = quad_corners(f, m);
+      for(int k = 0; k < 4; ++k) {
+        samples_.push_back(p[k]);
+        samples_.push_back(CGAL::midpoint(p[k], p[(k + 1) % 4]));
+      }
+      samples_.push_back(quad_centroid(p));
+      owner_.insert(owner_.end(), 9, uid[f]);
+    }
+    distance_.assign(samples_.size(), 0.);
+    folded_ = reference_.folded_quads();
+  }
+  void remove(Mesh& m) { m.remove_property_map(uids(m)); }
+
+  const Bounds& bounds() const { return bounds_; }
+
+  // The current mesh is `m` (after changes the checks did not see): every figure afresh.
+  void restart(Mesh& m)
+  {
+    auto uid = uids(m);
+    std::vector<Triangle> tris;
+    std::vector<std::uint32_t> tri_uid;
+    folded_ = 0;
+    for(Face_index f : m.faces()) {
+      uid[f] = next_uid_++;
+      const auto p = quad_corners(f, m);
+      folded_ += is_folded_quad(p) ? 1 : 0;
+      tris.emplace_back(p[0], p[1], p[2]);
+      tris.emplace_back(p[0], p[2], p[3]);
+      tri_uid.insert(tri_uid.end(), 2, uid[f]);
+    }
+    Tree tree(tris.begin(), tris.end());
+    tree.accelerate_distance_queries();
+    for(std::size_t i = 0; i < samples_.size(); ++i) {
+      const auto c = tree.closest_point_and_primitive(samples_[i]);
+      distance_[i] = std::sqrt(CGAL::to_double(CGAL::squared_distance(samples_[i], c.first)));
+      owner_[i] = tri_uid[std::size_t(c.second - tris.begin())];
+    }
+  }
+
+  // The verdict on `after`, the current mesh `before` changed on the vertices flagged in
+  // `region_before` (by vertex index of `before`), which are those flagged in `region_after`
+  // on `after`: every face that changed or moved has a flagged corner. The faces of `after`
+  // around the change get new uids.
+  Verdict check(const Mesh& before, const std::vector<char>& region_before, Mesh& after,
+                const std::vector<char>& region_after) const
+  {
+    Verdict v;
+    v.next_uid = next_uid_;
+    auto region_faces = [](const Mesh& m, const std::vector<char>& flags, std::vector<Face_index>& out) {
+      std::vector<char> seen(m.num_faces(), 0);
+      for(Vertex_index x : m.vertices())
+        if(std::size_t(x) < flags.size() && flags[std::size_t(x)])
+          for(Face_index f : faces_around_target(m.halfedge(x), m))
+            if(f != Mesh::null_face() && !seen[std::size_t(f)]) {
+              seen[std::size_t(f)] = 1;
+              out.push_back(f);
+            }
+    };
+    std::vector<Face_index> old_faces, new_faces;
+    region_faces(before, region_before, old_faces);
+    region_faces(after, region_after, new_faces);
+    std::size_t folded_before = 0, folded_after = 0;
+    for(Face_index f : old_faces) folded_before += is_folded_quad(quad_corners(f, before)) ? 1 : 0;
+    std::vector<Triangle> changed;
+    double growth = 0;
+    for(Face_index f : new_faces) {
+      const auto p = quad_corners(f, after);
+      folded_after += is_folded_quad(p) ? 1 : 0;
+      if(bounds_.enabled) growth = (std::max)(growth, reference_.growth(p));
+      changed.emplace_back(p[0], p[1], p[2]);
+      changed.emplace_back(p[0], p[2], p[3]);
+    }
+    v.folded_after = folded_ + folded_after - (std::min)(folded_ + folded_after, folded_before);
+    if(bounds_.enabled && bounds_.no_new_folded_quads && v.folded_after > reference_.folded_quads()) {
+      v.failed = Fidelity_bound::folded_quads;
+      return v;
+    }
+    if(bounds_.enabled && growth > bounds_.maximum_size_growth) {
+      v.failed = Fidelity_bound::size_growth;
+      return v;
+    }
+    // Towards the input: the changed faces only (every other face was within the bound).
+    if(bounds_.enabled && !changed.empty()) {
+      std::vector<Point> pts;
+      Point hint = reference_.closest_point(changed.front()[0]); // (each query starts from the last)
+      const double limit2 = limit_ * limit_;
+      for(const Triangle& t : changed) {
+        pts.clear();
+        const double area = std::sqrt(CGAL::to_double(t.squared_area()));
+        triangle_grid(t[0], t[1], t[2], grid_resolution(area, 16 * spacing_ * spacing_), pts);
+        for(const Point& p : pts) {
+          hint = reference_.closest_point(p, hint);
+          if(CGAL::to_double(CGAL::squared_distance(p, hint)) > limit2) {
+            v.failed = Fidelity_bound::hausdorff_distance;
+            return v;
+          }
+        }
+      }
+    }
+    // From the input: the samples whose closest face was one of the old region's, against
+    // the new region and two rings of faces around it (a sample whose closest face did not
+    // change keeps it: its distance can only be smaller now).
+    auto uid_before = uids(before);
+    auto uid_after = uids(after);
+    std::vector<std::uint32_t> stale;
+    for(Face_index f : old_faces) stale.push_back(uid_before[f]);
+    std::sort(stale.begin(), stale.end());
+    for(Face_index f : new_faces) uid_after[f] = v.next_uid++;
+    std::vector<char> grown = region_after;
+    grow_flags(after, grown, 2);
+    std::vector<Triangle> local;
+    std::vector<std::uint32_t> local_uid;
+    for(Face_index f : after.faces()) {
+      bool touches = false;
+      for(Vertex_index x : vertices_around_face(after.halfedge(f), after)) touches = touches || grown[std::size_t(x)];
+      if(!touches) continue;
+      const auto p = quad_corners(f, after);
+      local.emplace_back(p[0], p[1], p[2]);
+      local.emplace_back(p[0], p[2], p[3]);
+      local_uid.insert(local_uid.end(), 2, uid_after[f]);
+    }
+    if(local.empty()) return v;
+    // (No kd-tree for the distance queries: building one per check cost more than it saved;
+    // each query starts from the previous answer instead, the samples of a quad being next to
+    // each other.)
+    Tree tree(local.begin(), local.end());
+    bool first = true;
+    typename Tree::Point_and_primitive_id c;
+    for(std::size_t i = 0; i < samples_.size(); ++i) {
+      if(!std::binary_search(stale.begin(), stale.end(), owner_[i])) continue;
+      c = first ? tree.closest_point_and_primitive(samples_[i], std::make_pair(local.front()[0], local.begin()))
+                : tree.closest_point_and_primitive(samples_[i], c);
+      first = false;
+      const double d = std::sqrt(CGAL::to_double(CGAL::squared_distance(samples_[i], c.first)));
+      if(bounds_.enabled && d > limit_) {
+        v.failed = Fidelity_bound::hausdorff_distance;
+        return v;
+      }
+      v.samples.push_back(i);
+      v.distances.push_back(d);
+      v.owners.push_back(local_uid[std::size_t(c.second - local.begin())]);
+    }
+    return v;
+  }
+
+  // Records a passed verdict: the checked mesh is now the current one.
+  void commit(const Verdict& v)
+  {
+    folded_ = v.folded_after;
+    next_uid_ = v.next_uid;
+    for(std::size_t k = 0; k < v.samples.size(); ++k) {
+      distance_[v.samples[k]] = v.distances[k];
+      owner_[v.samples[k]] = v.owners[k];
+    }
+  }
+
+private:
+  template <class M>
+  static void grow_flags(const M& m, std::vector<char>& flags, std::size_t rings)
+  {
+    flags.resize(m.num_vertices(), 0);
+    for(std::size_t k = 0; k < rings; ++k) {
+      std::vector<char> grown = flags;
+      for(auto f : m.faces()) {
+        bool touches = false;
+        for(auto x : vertices_around_face(m.halfedge(f), m)) touches = touches || flags[std::size_t(x)];
+        if(touches)
+          for(auto x : vertices_around_face(m.halfedge(f), m)) grown[std::size_t(x)] = 1;
+      }
+      flags.swap(grown);
+    }
+  }
+
+  const Fidelity_reference<Point>& reference_;
+  Bounds bounds_;
+  double limit_ = 0, spacing_ = 0;
+  std::vector<Point> samples_;
+  std::vector<double> distance_;
+  std::vector<std::uint32_t> owner_;
+  std::uint32_t next_uid_ = 0;
+  std::size_t folded_ = 0;
+};
+
+} // namespace internal
+} // namespace Quad_mesh_structure
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,328 @@
+// How faithful a quad mesh is to a reference quad mesh (the optimizer's input): folded quads,
+// growth of the quads against the reference's local quad size, and the two-sided Hausdorff
+// distance. These are the figures the optimizer's bounds are stated in.
+#ifndef CGAL_QUAD_MESH_STRUCTURE_QUAD_MESH_FIDELITY_H
+#define CGAL_QUAD_MESH_STRUCTURE_QUAD_MESH_FIDELITY_H
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/Orthogonal_k_neighbor_search.h>
+#include <CGAL/Search_traits_3.h>
+#include <CGAL/Search_traits_adapter.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/property_map.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <thread>
+#include <vector>
+
+namespace CGAL {
+namespace Quad_mesh_structure {
+
+/// \ingroup PkgQuadMeshStructureOptimizerRef
+/// The figures the optimizer's bounds are stated in, for one mesh against a reference (see
+/// `compute_quad_mesh_fidelity()`).
+struct Quad_mesh_fidelity
+{
+  /// quads with a corner whose cross product (next - corner) x (previous - corner) has a dot
+  /// product <= 0 with the sum of the four (scaled Jacobian <= 0; degenerate corners count)
+  std::size_t folded_quads = 0;
+  /// largest and 99th-percentile quad area over the reference's local quad area there
+  double size_growth_max = 0, size_growth_p99 = 0;
+  /// two-sided Hausdorff distance between the surfaces (quads split along their 0-2
+  /// diagonal), over the reference's bounding-box diagonal
+  double hausdorff_relative = 0;
+  /// \var size_growth_p99
+  /// 99th percentile (linear interpolation) of the same ratio
+};
+
+namespace internal {
+
+template <class Point>
+using Fidelity_kernel = typename CGAL::Kernel_traits<Point>::Kernel;
+
+// The four corners of quad `f`, from the target of halfedge(f): the order in which CGAL
+// writes the face (so that corner 0-2 is the diagonal a reader of the file splits along).
+template <class FaceGraph>
+auto quad_corners(typename boost::graph_traits<FaceGraph>::face_descriptor f, const FaceGraph& g)
+{
+  typedef typename boost::property_traits<typename boost::property_map<FaceGraph, CGAL::vertex_point_t>::const_type>::value_type Point;
+  std::array<Point, 4> p;
+  auto h = halfedge(f, g);
+  const auto vpm = get(CGAL::vertex_point, g);
+  for(int i = 0; i < 4; ++i, h = next(h, g)) p[i] = get(vpm, target(h, g));
+  return p;
+}
+
+// The fold rule of the bounds (and of ../shared/tools/fidelity.py): a corner whose cross
+// product does not point along the sum of the four.
+template <class Point>
+bool is_folded_quad(const std::array<Point, 4>& p)
+{
+  typedef typename Fidelity_kernel<Point>::Vector_3 Vector;
+  std::array<Vector, 4> c;
+  Vector n(0, 0, 0);
+  for(int i = 0; i < 4; ++i) {
+    c[i] = CGAL::cross_product(p[(i + 1) % 4] - p[i], p[(i + 3) % 4] - p[i]);
+    n = n + c[i];
+  }
+  for(int i = 0; i < 4; ++i)
+    if(!(CGAL::to_double(c[i] * n) > 0)) return true;
+  return false;
+}
+
+template <class Point>
+double triangle_area(const Point& a, const Point& b, const Point& c)
+{
+  return 0.5 * std::sqrt(CGAL::to_double(CGAL::cross_product(b - a, c - a).squared_length()));
+}
+
+// The mean of the areas of the quad's two triangulations (along 0-2 and along 1-3).
+template <class Point>
+double quad_area(const std::array<Point, 4>& p)
+{
+  return 0.5 * ((triangle_area(p[0], p[1], p[2]) + triangle_area(p[0], p[2], p[3])) +
+                (triangle_area(p[0], p[1], p[3]) + triangle_area(p[1], p[2], p[3])));
+}
+
+template <class Point>
+Point quad_centroid(const std::array<Point, 4>& p)
+{
+  return Point((CGAL::to_double(p[0].x()) + CGAL::to_double(p[1].x()) + CGAL::to_double(p[2].x()) + CGAL::to_double(p[3].x())) / 4,
+               (CGAL::to_double(p[0].y()) + CGAL::to_double(p[1].y()) + CGAL::to_double(p[2].y()) + CGAL::to_double(p[3].y())) / 4,
+               (CGAL::to_double(p[0].z()) + CGAL::to_double(p[1].z()) + CGAL::to_double(p[2].z()) + CGAL::to_double(p[3].z())) / 4);
+}
+
+// Points on triangle (a, b, c): its barycentric grid of `r` steps per side (corners and
+// edge points included), and its centroid when r = 1.
+template <class Point, class Out>
+void triangle_grid(const Point& a, const Point& b, const Point& c, int r, Out& out)
+{
+  if(r <= 1) {
+    out.push_back(a); out.push_back(b); out.push_back(c);
+    out.push_back(CGAL::centroid(a, b, c));
+    return;
+  }
+  for(int i = 0; i <= r; ++i)
+    for(int j = 0; i + j <= r; ++j) {
+      const double u = double(i) / r, v = double(j) / r, w = 1. - u - v;
+      out.push_back(Point(w * CGAL::to_double(a.x()) + u * CGAL::to_double(b.x()) + v * CGAL::to_double(c.x()),
+                          w * CGAL::to_double(a.y()) + u * CGAL::to_double(b.y()) + v * CGAL::to_double(c.y()),
+                          w * CGAL::to_double(a.z()) + u * CGAL::to_double(b.z()) + v * CGAL::to_double(c.z())));
+    }
+}
+
+// The grid resolution for a triangle of area `area` when samples should be about `spacing2`
+// (squared length) apart; bounded so that one sliver-free giant face costs at most ~500 points.
+inline int grid_resolution(double area, double spacing2)
+{
+  if(!(spacing2 > 0)) return 2;
+  const double r = std::ceil(std::sqrt(2. * area / spacing2));
+  return int((std::min)(30., (std::max)(2., r)));
+}
+
+} // namespace internal
+
+/// \ingroup PkgQuadMeshStructureOptimizerRef
+/// A quad mesh kept as the reference of the fidelity figures: its quads' areas and centroids
+/// (in a CGAL k-d tree, for the local quad size) and its surface split into triangles along
+/// each quad's 0-2 diagonal (in a CGAL AABB tree, for distances). Build it once from the
+/// optimizer's input.
+template <class Point>
+class Fidelity_reference
+{
+  typedef internal::Fidelity_kernel<Point> K;
+  typedef typename K::Triangle_3 Triangle;
+  typedef typename std::vector<Triangle>::const_iterator Triangle_iterator;
+  typedef CGAL::AABB_triangle_primitive<K, Triangle_iterator> Primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> > Tree;
+  typedef CGAL::Search_traits_3<K> Base_traits;
+  typedef typename CGAL::Pointer_property_map<Point>::const_type Centroid_map;
+  typedef CGAL::Search_traits_adapter<std::size_t, Centroid_map, Base_traits> Traits;
+  typedef CGAL::Orthogonal_k_neighbor_search<Traits, CGAL::Distance_adapter<std::size_t, Centroid_map, CGAL::Euclidean_distance<Base_traits> > > Knn;
+  typedef typename Knn::Tree Kd_tree;
+
+public:
+  /// The reference `g`, a quad mesh (faces of other degrees are ignored).
+  template <class FaceGraph>
+  explicit Fidelity_reference(const FaceGraph& g)
+  {
+    for(auto f : faces(g)) {
+      if(CGAL::halfedges_around_face(halfedge(f, g), g).size() != 4) continue;
+      const auto p = internal::quad_corners(f, g);
+      areas_.push_back(internal::quad_area(p));
+      centroids_.push_back(internal::quad_centroid(p));
+      triangles_.emplace_back(p[0], p[1], p[2]);
+      triangles_.emplace_back(p[0], p[2], p[3]);
+      folded_ += internal::is_folded_quad(p) ? 1 : 0;
+      for(const Point& q : p) bbox_ += q.bbox();
+    }
+    diagonal_ = std::sqrt(CGAL::square(bbox_.xmax() - bbox_.xmin()) + CGAL::square(bbox_.ymax() - bbox_.ymin()) +
+                          CGAL::square(bbox_.zmax() - bbox_.zmin()));
+    if(!areas_.empty()) {
+      std::vector<double> a = areas_;
+      std::nth_element(a.begin(), a.begin() + a.size() / 2, a.end());
+      median_area_ = a[a.size() / 2];
+      if(a.size() % 2 == 0) { // numpy's median: the mean of the two middle values
+        const double lower = *std::max_element(a.begin(), a.begin() + a.size() / 2);
+        median_area_ = 0.5 * (median_area_ + lower);
+      }
+      std::vector<std::size_t> ids(areas_.size());
+      for(std::size_t i = 0; i < ids.size(); ++i) ids[i] = i;
+      kd_ = std::make_unique<Kd_tree>(ids.begin(), ids.end(), typename Kd_tree::Splitter(),
+                                      Traits(Centroid_map(centroids_.data())));
+      kd_->build();
+      tree_ = std::make_unique<Tree>(triangles_.begin(), triangles_.end());
+      tree_->accelerate_distance_queries();
+    }
+  }
+
+  /// The local quad area at centroid `c`: the largest of the area of the reference quad whose
+  /// centroid is nearest, the mean area of the 8 nearest, and the reference's median quad
+  /// area (so that an unchanged quad has growth at most 1).
+  double local_area(const Point& c) const
+  {
+    if(!kd_) return 0;
+    const unsigned k = unsigned((std::min)(std::size_t(8), areas_.size()));
+    Knn search(*kd_, c, k, 0, true, typename Knn::Distance(Centroid_map(centroids_.data())));
+    double nearest = 0, sum = 0;
+    bool first = true;
+    unsigned n = 0;
+    for(auto it = search.begin(); it != search.end(); ++it, ++n) {
+      const double a = areas_[it->first];
+      if(first) { nearest = a; first = false; }
+      sum += a;
+    }
+    return (std::max)((std::max)(nearest, n ? sum / n : 0.), median_area_);
+  }
+  /// The growth of a quad with corners `p`: its area over the local area at its centroid.
+  double growth(const std::array<Point, 4>& p) const
+  {
+    const double local = local_area(internal::quad_centroid(p));
+    return internal::quad_area(p) / (std::max)(local, 1e-300);
+  }
+  /// The distance from `p` to the reference surface.
+  double distance(const Point& p) const { return tree_ ? std::sqrt(CGAL::to_double(tree_->squared_distance(p))) : 0.; }
+  /// The same, searched first within the distance to `hint`, a point of the surface near `p`.
+  double distance(const Point& p, const Point& hint) const
+  {
+    return tree_ ? std::sqrt(CGAL::to_double(CGAL::squared_distance(p, tree_->closest_point(p, hint)))) : 0.;
+  }
+  /// Its closest point to `p`.
+  Point closest_point(const Point& p) const { return tree_->closest_point(p); }
+  /// The same, searched first within the distance to `hint`, a point of the surface.
+  Point closest_point(const Point& p, const Point& hint) const { return tree_->closest_point(p, hint); }
+  /// The length of the reference's bounding-box diagonal.
+  double diagonal() const { return diagonal_; }
+  /// The reference's median quad area.
+  double median_area() const { return median_area_; }
+  /// The reference's folded quads.
+  std::size_t folded_quads() const { return folded_; }
+  /// The reference's triangles (quads split along 0-2).
+  const std::vector<Triangle>& triangles() const { return triangles_; }
+
+private:
+  std::vector<double> areas_;
+  std::vector<Point> centroids_;
+  std::vector<Triangle> triangles_;
+  std::unique_ptr<Kd_tree> kd_;
+  std::unique_ptr<Tree> tree_;
+  CGAL::Bbox_3 bbox_;
+  double diagonal_ = 0, median_area_ = 0;
+  std::size_t folded_ = 0;
+};
+
+namespace internal {
+
+// The distance from the triangles `from` to the surface `to` (an AABB tree of triangles):
+// the largest over barycentric grid points about `spacing` apart on each triangle.
+template <class Triangle, class Tree>
+double directed_distance(const std::vector<Triangle>& from, const Tree& to, double spacing)
+{
+  typedef typename Kernel_traits<typename Triangle::R::Point_3>::Kernel::Point_3 Point;
+  std::vector<Point> pts;
+  double worst2 = 0;
+  for(const Triangle& t : from) {
+    pts.clear();
+    const double area = std::sqrt(CGAL::to_double(t.squared_area()));
+    internal::triangle_grid(t[0], t[1], t[2], internal::grid_resolution(area, spacing * spacing), pts);
+    Point hint = to.closest_point(pts.front());
+    for(const Point& p : pts) {
+      hint = to.closest_point(p, hint);
+      worst2 = (std::max)(worst2, CGAL::to_double(CGAL::squared_distance(p, hint)));
+    }
+  }
+  return std::sqrt(worst2);
+}
+
+// numpy's percentile with linear interpolation.
+inline double percentile(std::vector<double> v, double q)
+{
+  if(v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const double x = q / 100. * double(v.size() - 1);
+  const std::size_t i = std::size_t(std::floor(x));
+  if(i + 1 >= v.size()) return v.back();
+  return v[i] + (x - double(i)) * (v[i + 1] - v[i]);
+}
+
+} // namespace internal
+
+/// \ingroup PkgQuadMeshStructureOptimizerRef
+/// The fidelity figures of the quad mesh `g` against `reference`. The Hausdorff distance is
+/// the larger of the two directed distances, each the largest distance from points sampled
+/// on one surface (a barycentric grid on every triangle, points at most `spacing` times the
+/// reference's diagonal apart, default 1/400) to the other surface, computed exactly with
+/// CGAL's AABB tree (the two directions on two threads if `two_threads`); it agrees with an area-uniform sampling of 300,000 points per surface
+/// to within a few 1/10,000 of the diagonal on the shared meshes.
+template <class FaceGraph, class Point>
+Quad_mesh_fidelity compute_quad_mesh_fidelity(const Fidelity_reference<Point>& reference, const FaceGraph& g,
+                                              double spacing = 1. / 400, bool two_threads = false)
+{
+  typedef internal::Fidelity_kernel<Point> K;
+  typedef typename K::Triangle_3 Triangle;
+  Quad_mesh_fidelity r;
+  std::vector<Triangle> tris;
+  std::vector<double> growth;
+  for(auto f : faces(g)) {
+    if(CGAL::halfedges_around_face(halfedge(f, g), g).size() != 4) continue;
+    const auto p = internal::quad_corners(f, g);
+    r.folded_quads += internal::is_folded_quad(p) ? 1 : 0;
+    growth.push_back(reference.growth(p));
+    tris.emplace_back(p[0], p[1], p[2]);
+    tris.emplace_back(p[0], p[2], p[3]);
+  }
+  if(growth.empty() || !(reference.diagonal() > 0)) return r;
+  r.size_growth_max = *std::max_element(growth.begin(), growth.end());
+  r.size_growth_p99 = internal::percentile(growth, 99);
+  typedef typename std::vector<Triangle>::const_iterator Iterator;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, Iterator> > > Tree;
+  Tree tree(tris.begin(), tris.end());
+  tree.accelerate_distance_queries();
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, Iterator> > > Reference_tree;
+  Reference_tree reference_tree(reference.triangles().begin(), reference.triangles().end());
+  reference_tree.accelerate_distance_queries();
+  const double h = spacing * reference.diagonal();
+  double forward = 0;
+  std::thread other;
+  if(two_threads)
+    other = std::thread([&]() { forward = internal::directed_distance(tris, reference_tree, h); });
+  else
+    forward = internal::directed_distance(tris, reference_tree, h);
+  const double backward = internal::directed_distance(reference.triangles(), tree, h);
+  if(other.joinable()) other.join();
+  const double d = (std::max)(forward, backward);
+  r.hausdorff_relative = d / reference.diagonal();
+  return r;
+}
+
+} // namespace Quad_mesh_structure
+} // namespace CGAL
+
+#endif
