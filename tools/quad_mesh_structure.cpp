@@ -497,6 +497,9 @@ int cmd_demo(int argc, char** argv)
   std::cout << "optimizing its base complex (q-helix removal with GP-operators):\n";
   Args quiet;
   quiet.options["--quiet"] = "1";
+  // The sheared band cuts the cube's corners: the straightened cube lies up to a few percent
+  // of the diagonal from it, so the demo turns the distance bound off (the other bounds stay).
+  quiet.options["--max-hausdorff"] = "1";
   const Optimize_result r = optimize_mesh(m, efm, quiet);
   print_optimize(std::cout, r);
   const std::string out = dir + "/demo_cube_shift1_optimized";

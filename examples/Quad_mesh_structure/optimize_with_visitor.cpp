@@ -74,15 +74,21 @@ int main(int argc, char** argv)
 
   // The visitor is passed by reference (std::ref), so its counters can be read afterwards.
   Printing_visitor visitor;
+  // The generated cube's sheared band cuts its corners, so its straightened output lies a few
+  // percent of the diagonal away: the distance bound (default 1 %) is lifted for it.
   const QMS::Base_complex_optimization_report report =
-    QMS::optimize_base_complex(mesh, CGAL::parameters::visitor(std::ref(visitor)));
+    QMS::optimize_base_complex(mesh, QMS::parameters::maximum_hausdorff_distance(generated ? 1.0 : 0.01,
+                                       CGAL::parameters::visitor(std::ref(visitor))));
 
   std::cout << "patches " << report.input.base_complex.number_of_patches << " -> "
             << report.output.base_complex.number_of_patches << ", quads " << report.input.faces << " -> "
             << report.output.faces << ", q-helices " << report.input_q_helices << " -> "
             << report.output_q_helices << "\n"
             << report.operations << " operations kept (" << visitor.applied << " applied, "
-            << visitor.rejected << " candidates rejected), " << report.seconds << " s\n";
+            << visitor.rejected << " candidates rejected), " << report.seconds << " s\n"
+            << "Hausdorff " << report.output_fidelity.hausdorff_relative << " of the diagonal, size growth "
+            << report.output_fidelity.size_growth_max << ", folded quads " << report.output_fidelity.folded_quads
+            << ", stopped by " << report.stopped_by << "\n";
 
   // The optimizer keeps the singularities; the returned mesh is the best state seen, whose
   // history is the first `report.operations` applied operators.

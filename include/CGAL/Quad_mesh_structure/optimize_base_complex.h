@@ -81,9 +81,10 @@ struct Base_complex_optimization_report
   struct Trajectory_point { std::size_t operations, faces, patches; };
   /// (operations, faces, patches) after every applied operator, starting with the input
   std::vector<Trajectory_point> trajectory;
-  /// the bound figures of the input and of the returned mesh, both against the input (the
-  /// input's distance is 0 and its size growth at most 1)
-  Quad_mesh_fidelity input_fidelity, output_fidelity;
+  /// the bound figures of the input against itself (distance 0, size growth at most 1)
+  Quad_mesh_fidelity input_fidelity;
+  /// the bound figures of the returned mesh against the input
+  Quad_mesh_fidelity output_fidelity;
   /// why the search ended: `no_improving_operator`, `maximum_number_of_operations`, the
   /// bound that refused most of the last round's improving candidates (`folded_quads`,
   /// `size_growth`, `hausdorff_distance`, `minimum_face_ratio`), or `final_check` (the whole
