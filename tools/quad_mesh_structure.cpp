@@ -419,6 +419,7 @@ Json optimize_json(const Optimize_result& r, bool with_features)
   };
   j.set("fidelity", Json::object().set("input", fidelity(rep.input_fidelity)).set("output", fidelity(rep.output_fidelity)));
   j.set("stopped_by", rep.stopped_by);
+  j.set("starts", std::size_t(rep.starts)).set("seed", std::size_t(rep.seed));
   j.set("rejected_by", Json::object().set("folded_quads", rep.rejections[1]).set("size_growth", rep.rejections[2])
                          .set("hausdorff_distance", rep.rejections[3]).set("minimum_face_ratio", rep.rejections[4])
                          .set("lookahead_paths", rep.rejected_lookahead_paths));

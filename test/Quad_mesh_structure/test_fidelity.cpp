@@ -111,3 +111,27 @@ TEST(FidelityBounds, MinimumFaceRatioAndMinimumFacesReplaceEachOther)
   EXPECT_LT(rb.output.base_complex.number_of_patches, rb.input.base_complex.number_of_patches);
   (void)ra;
 }
+
+// Several starts: the first has the user's seed, so the best of them has at most the patches
+// of the one-start run; the result does not depend on the number of threads.
+TEST(FidelityBounds, SeveralStartsKeepTheBestAndAreDeterministic)
+{
+  Mesh input;
+  ASSERT_TRUE(qms_test::read_shared_mesh("fertility_3357q.off", input));
+  auto np = [](unsigned starts, unsigned threads) {
+    return QMS::parameters::number_of_starts(starts, QMS::parameters::number_of_threads(threads,
+             QMS::parameters::maximum_number_of_operations(std::size_t(8), CGAL::parameters::random_seed(5))));
+  };
+  Mesh one = input, a = input, b = input;
+  const auto r1 = QMS::optimize_base_complex(one, np(1, 2));
+  const auto ra = QMS::optimize_base_complex(a, np(3, 1));
+  const auto rb = QMS::optimize_base_complex(b, np(3, 2));
+  EXPECT_LE(ra.output.base_complex.number_of_patches, r1.output.base_complex.number_of_patches);
+  EXPECT_EQ(ra.starts, 3u);
+  EXPECT_EQ(ra.seed, rb.seed);
+  ASSERT_EQ(a.number_of_vertices(), b.number_of_vertices());
+  ASSERT_EQ(a.number_of_faces(), b.number_of_faces());
+  for(auto v : a.vertices()) ASSERT_EQ(a.point(v), b.point(v));
+  std::cout << "  fertility, 8 operators, seed 5: one start " << r1.output.base_complex.number_of_patches
+            << " patches, three starts " << ra.output.base_complex.number_of_patches << " (seed " << ra.seed << ")\n";
+}

@@ -95,6 +95,10 @@ struct Base_complex_optimization_report
   std::array<std::size_t, 5> rejections{};
   /// look-ahead paths dropped because the mesh they led to was outside the bounds
   std::size_t rejected_lookahead_paths = 0;
+  /// the greedy runs compared (`number_of_starts`) and the seed of the returned one
+  unsigned starts = 1;
+  /// the seed of the returned run (`random_seed` itself with one start)
+  std::uint32_t seed = 0;
   /// \var output
   /// the figures of the returned mesh
   /// \var output_q_helices
@@ -1555,6 +1559,7 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
   };
 
   Base_complex_optimization_report report;
+  report.seed = seed;
   try {
     report.input = compute_quad_mesh_statistics(pm, parameters::edge_is_feature_map(features));
     const auto gp_np = parameters::edge_is_feature_map(features,
@@ -1578,6 +1583,7 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
     settings.minimum_faces = internal::minimum_faces_of(np, input_faces);
     settings.goal_directed = input_faces >= settings.goal_directed_from_faces;
     settings.threads = (std::max)(std::size_t(1), std::size_t(choose_parameter(get_parameter(np, internal_np::number_of_threads), 1u)));
+
     Optimizer optimizer(settings, visitor, report);
     std::set<std::vector<long> > visited; // states the look-ahead went through
 
@@ -1807,9 +1813,10 @@ struct Flag_map
   typedef Key key_type;
   typedef bool value_type;
   typedef bool reference;
-  typedef boost::readable_property_map_tag category;
-  const std::vector<char>* flags = nullptr;
+  typedef boost::read_write_property_map_tag category;
+  std::vector<char>* flags = nullptr;
   friend bool get(const Flag_map& m, Key k) { return (*m.flags)[std::size_t(k)] != 0; }
+  friend void put(const Flag_map& m, Key k, bool b) { (*m.flags)[std::size_t(k)] = b ? 1 : 0; }
 };
 
 // The user's visitor for a run on a coarsened mesh: faces are counted on the refined states
@@ -1848,118 +1855,11 @@ struct Refined_figures_visitor : Base_complex_optimization_visitor_base
 
 } // namespace internal
 
-/// \ingroup PkgQuadMeshStructureOptimizerRef
-/// Optimizes the base complex of the all-quad mesh `pm` without changing its singularities
-/// (Section 3 of the paper, with trial evaluation). Each round detects the minimal
-/// q-helices and, for every helix not seen in an earlier round (at most 120, or 10 on meshes
-/// of 10,000 quads or more), computes its GP-operator corrections (`q_helix_corrections()`:
-/// columns across the helix bundle, both shift directions, each column closed by the
-/// cheapest cycle with collapse steps costing 3, and in rounds where nothing improves also
-/// by the paper's shortest cycle; on meshes of 10,000 quads or more the helices beyond the
-/// bound are searched 10 at a time until one improves); a helix
-/// that continues one the last operators changed keeps that helix's surviving corrections
-/// and gets 2 new columns instead of 6. Pitch-0 quad loops are protected (no shift of an edge
-/// beside them), as are helices with at least two windings outside the bundle being
-/// repaired. The corrections of all helices form a pool kept across rounds (an operator
-/// changes the mesh only along its path; operators that lost an edge are dropped). Each
-/// candidate is trial-executed and its base-complex patches counted; the pool is ranked by
-/// patches gained per quad removed (plus one) and re-evaluated lazily on the current mesh
-/// until the best candidate is current. It is applied if it improves (gains more than
-/// `face_loss_weight` patches per removed quad). When nothing improves on a mesh of fewer
-/// than 10,000 quads, a bounded depth-first look-ahead over lossless operators (shift rings,
-/// worse states allowed) searches for a better state: the cubes with a shifted band need it.
-/// After every round
-/// the surroundings of its operators are relaxed tangentially (projected onto the input
-/// surface); the returned mesh is relaxed everywhere. The mesh
-/// with the fewest patches seen is returned.
-///
-/// The returned mesh is a valid all-quad `Surface_mesh` with the same Euler characteristic
-/// and the same singular vertices (valences) as the input; its garbage is collected (indices
-/// renumbered). Strong guarantee: if the input is not a valid all-quad mesh,
-/// `Invalid_quad_mesh` is thrown before anything changes; if anything throws later (a
-/// visitor, `std::bad_alloc`), `pm` is restored exactly and the exception propagates.
-/// Deterministic: the same input and seed give the same output.
-///
-/// If `pm` is a uniform refinement (every quad split into four, as by one step of
-/// Catmull-Clark or linear subdivision; recognized from the connectivity, every singular
-/// vertex a corner of the coarser mesh), no single GP-operator improves it: every pitch is
-/// even. The optimizer then works on the coarsest mesh `pm` refines (its operators are those
-/// of two, four, ... units of pitch on `pm`), refines the result back and relaxes it onto the
-/// input surface. The visitor hears of the coarsest mesh's helices and operators;
-/// `Base_complex_optimization_report::refinement_levels` says how many times it coarsened.
-///
-/// \cgalNamedParamsBegin
-///   \cgalParamNBegin{vertex_point_map}
-///     \cgalParamDescription{the vertex positions the optimizer reads and writes (it works on
-///       `pm`'s own points in between, which it gives back unchanged)}
-///     \cgalParamType{a class model of `ReadWritePropertyMap` with `vertex_descriptor` as key and `Point` as value}
-///     \cgalParamDefault{`get(CGAL::vertex_point, pm)`}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{edge_is_feature_map}
-///     \cgalParamDescription{feature edges: never shifted, two feature lines never merged,
-///       feature vertices slide along their lines when smoothing; updated where edges are glued}
-///     \cgalParamType{a class model of `ReadWritePropertyMap` with `edge_descriptor` as key and `bool` as value}
-///     \cgalParamDefault{no feature edges}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{vertex_is_constrained_map}
-///     \cgalParamDescription{vertices never merged or moved}
-///     \cgalParamType{a class model of `ReadablePropertyMap` with `vertex_descriptor` as key and `bool` as value}
-///     \cgalParamDefault{no constrained vertex}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{allow_singularity_merges}
-///     \cgalParamDescription{whether a GP-operator may merge singular vertices (the valences then change)}
-///     \cgalParamType{Boolean}
-///     \cgalParamDefault{`false`}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{number_of_smoothing_iterations}
-///     \cgalParamDescription{tangential relaxation sweeps after each round, around its
-///       operators (the final mesh gets twice as many, everywhere)}
-///     \cgalParamType{unsigned int}
-///     \cgalParamDefault{`2`}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{random_seed}
-///     \cgalParamDescription{seed of the order in which correction columns are tried}
-///     \cgalParamType{unsigned int}
-///     \cgalParamDefault{`0`}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{face_loss_weight}
-///     \cgalParamDescription{how many patches a removed quad costs when operators are ranked:
-///       an operator is applied only if it gains more patches than this times the quads it removes}
-///     \cgalParamType{double}
-///     \cgalParamDefault{`0.0` (any operator that removes patches improves)}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{minimum_number_of_faces}
-///     \cgalParamDescription{no GP-operator is applied that would leave fewer faces}
-///     \cgalParamType{std::size_t}
-///     \cgalParamDefault{`0`}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{maximum_number_of_operations}
-///     \cgalParamDescription{upper bound on applied GP-operators}
-///     \cgalParamType{std::size_t}
-///     \cgalParamDefault{unlimited}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{number_of_threads}
-///     \cgalParamDescription{threads for the GP-operator searches and the first trial
-///       executions of each round (`std::thread`; each helper thread works on its own copy of
-///       the mesh); the result is the same with any number}
-///     \cgalParamType{unsigned int}
-///     \cgalParamDefault{`1`}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{coarsen_uniform_refinements}
-///     \cgalParamDescription{whether a uniform refinement is optimized on the mesh it refines
-///       (see above; not with a user `vertex_point_map`)}
-///     \cgalParamType{bool}
-///     \cgalParamDefault{`true`}
-///   \cgalParamNEnd
-///   \cgalParamNBegin{visitor}
-///     \cgalParamDescription{told of every detection, candidate and applied operator, and progress}
-///     \cgalParamType{a class derived from `Base_complex_optimization_visitor_base`}
-///     \cgalParamDefault{`Base_complex_optimization_visitor_base`}
-///   \cgalParamNEnd
-/// \cgalNamedParamsEnd
-template <class Point, class NamedParameters = parameters::Default>
-Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>& pm,
-                                                       const NamedParameters& np = parameters::default_values())
+namespace internal {
+
+// optimize_base_complex() with one start.
+template <class Point, class NamedParameters>
+Base_complex_optimization_report optimize_single_start(CGAL::Surface_mesh<Point>& pm, const NamedParameters& np)
 {
   typedef CGAL::Surface_mesh<Point> Mesh;
   typedef typename Mesh::Edge_index Edge_index;
@@ -2082,6 +1982,213 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
     report.seconds = total.time();
     return report;
   }
+}
+
+} // namespace internal
+
+/// \ingroup PkgQuadMeshStructureOptimizerRef
+/// Optimizes the base complex of the all-quad mesh `pm` without changing its singularities
+/// (Section 3 of the paper, with trial evaluation). Each round detects the minimal
+/// q-helices and, for every helix not seen in an earlier round (at most 120, or 10 on meshes
+/// of 10,000 quads or more), computes its GP-operator corrections (`q_helix_corrections()`:
+/// columns across the helix bundle, both shift directions, each column closed by the
+/// cheapest cycle with collapse steps costing 3, and in rounds where nothing improves also
+/// by the paper's shortest cycle; on meshes of 10,000 quads or more the helices beyond the
+/// bound are searched 10 at a time until one improves); a helix
+/// that continues one the last operators changed keeps that helix's surviving corrections
+/// and gets 2 new columns instead of 6. Pitch-0 quad loops are protected (no shift of an edge
+/// beside them), as are helices with at least two windings outside the bundle being
+/// repaired. The corrections of all helices form a pool kept across rounds (an operator
+/// changes the mesh only along its path; operators that lost an edge are dropped). Each
+/// candidate is trial-executed and its base-complex patches counted; the pool is ranked by
+/// patches gained per quad removed (plus one) and re-evaluated lazily on the current mesh
+/// until the best candidate is current. It is applied if it improves (gains more than
+/// `face_loss_weight` patches per removed quad). When nothing improves on a mesh of fewer
+/// than 10,000 quads, a bounded depth-first look-ahead over lossless operators (shift rings,
+/// worse states allowed) searches for a better state: the cubes with a shifted band need it.
+/// After every round
+/// the surroundings of its operators are relaxed tangentially (projected onto the input
+/// surface); the returned mesh is relaxed everywhere. The mesh
+/// with the fewest patches seen is returned.
+///
+/// The returned mesh is a valid all-quad `Surface_mesh` with the same Euler characteristic
+/// and the same singular vertices (valences) as the input; its garbage is collected (indices
+/// renumbered). Strong guarantee: if the input is not a valid all-quad mesh,
+/// `Invalid_quad_mesh` is thrown before anything changes; if anything throws later (a
+/// visitor, `std::bad_alloc`), `pm` is restored exactly and the exception propagates.
+/// Deterministic: the same input and seed give the same output.
+///
+/// If `pm` is a uniform refinement (every quad split into four, as by one step of
+/// Catmull-Clark or linear subdivision; recognized from the connectivity, every singular
+/// vertex a corner of the coarser mesh), no single GP-operator improves it: every pitch is
+/// even. The optimizer then works on the coarsest mesh `pm` refines (its operators are those
+/// of two, four, ... units of pitch on `pm`), refines the result back and relaxes it onto the
+/// input surface. The visitor hears of the coarsest mesh's helices and operators;
+/// `Base_complex_optimization_report::refinement_levels` says how many times it coarsened.
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{vertex_point_map}
+///     \cgalParamDescription{the vertex positions the optimizer reads and writes (it works on
+///       `pm`'s own points in between, which it gives back unchanged)}
+///     \cgalParamType{a class model of `ReadWritePropertyMap` with `vertex_descriptor` as key and `Point` as value}
+///     \cgalParamDefault{`get(CGAL::vertex_point, pm)`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{edge_is_feature_map}
+///     \cgalParamDescription{feature edges: never shifted, two feature lines never merged,
+///       feature vertices slide along their lines when smoothing; updated where edges are glued}
+///     \cgalParamType{a class model of `ReadWritePropertyMap` with `edge_descriptor` as key and `bool` as value}
+///     \cgalParamDefault{no feature edges}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_is_constrained_map}
+///     \cgalParamDescription{vertices never merged or moved}
+///     \cgalParamType{a class model of `ReadablePropertyMap` with `vertex_descriptor` as key and `bool` as value}
+///     \cgalParamDefault{no constrained vertex}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{allow_singularity_merges}
+///     \cgalParamDescription{whether a GP-operator may merge singular vertices (the valences then change)}
+///     \cgalParamType{Boolean}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_smoothing_iterations}
+///     \cgalParamDescription{tangential relaxation sweeps after each round, around its
+///       operators (the final mesh gets twice as many, everywhere)}
+///     \cgalParamType{unsigned int}
+///     \cgalParamDefault{`2`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{random_seed}
+///     \cgalParamDescription{seed of the order in which correction columns are tried}
+///     \cgalParamType{unsigned int}
+///     \cgalParamDefault{`0`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{face_loss_weight}
+///     \cgalParamDescription{how many patches a removed quad costs when operators are ranked:
+///       an operator is applied only if it gains more patches than this times the quads it removes}
+///     \cgalParamType{double}
+///     \cgalParamDefault{`0.0` (any operator that removes patches improves)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{minimum_number_of_faces}
+///     \cgalParamDescription{no GP-operator is applied that would leave fewer faces}
+///     \cgalParamType{std::size_t}
+///     \cgalParamDefault{`0`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{maximum_number_of_operations}
+///     \cgalParamDescription{upper bound on applied GP-operators}
+///     \cgalParamType{std::size_t}
+///     \cgalParamDefault{unlimited}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_threads}
+///     \cgalParamDescription{threads for the GP-operator searches and the first trial
+///       executions of each round (`std::thread`; each helper thread works on its own copy of
+///       the mesh); the result is the same with any number}
+///     \cgalParamType{unsigned int}
+///     \cgalParamDefault{`1`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{coarsen_uniform_refinements}
+///     \cgalParamDescription{whether a uniform refinement is optimized on the mesh it refines
+///       (see above; not with a user `vertex_point_map`)}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{respect_fidelity_bounds}
+///     \cgalParamDescription{whether every output honours the fidelity bounds (no new folded quads,
+///       `maximum_size_growth`, `maximum_hausdorff_distance`, `minimum_face_ratio`); see the
+///       manual's Fidelity bounds}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`true`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{maximum_size_growth}
+///     \cgalParamDescription{no output quad larger than this times the input's local quad area}
+///     \cgalParamType{double}
+///     \cgalParamDefault{`4`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{maximum_hausdorff_distance}
+///     \cgalParamDescription{largest two-sided Hausdorff distance between input and output, over
+///       the input's bounding-box diagonal}
+///     \cgalParamType{double}
+///     \cgalParamDefault{`0.01`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{minimum_face_ratio}
+///     \cgalParamDescription{the output keeps at least this fraction of the input's quads
+///       (`minimum_number_of_faces` alone replaces it; with both, the larger floor holds)}
+///     \cgalParamType{double}
+///     \cgalParamDefault{`0.7`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{number_of_starts}
+///     \cgalParamDescription{independent greedy runs, each with its own seed derived from
+///       `random_seed`, run on copies (on `number_of_threads` threads, one each); the one with the
+///       fewest patches (then the most quads, then the smallest distance) is run again on `pm`
+///       with the user's maps and visitor. The result does not depend on the number of threads}
+///     \cgalParamType{unsigned int}
+///     \cgalParamDefault{`1`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{visitor}
+///     \cgalParamDescription{told of every detection, candidate and applied operator, and progress}
+///     \cgalParamType{a class derived from `Base_complex_optimization_visitor_base`}
+///     \cgalParamDefault{`Base_complex_optimization_visitor_base`}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+template <class Point, class NamedParameters = parameters::Default>
+Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>& pm,
+                                                       const NamedParameters& np = parameters::default_values())
+{
+  typedef CGAL::Surface_mesh<Point> Mesh;
+  typedef typename Mesh::Edge_index Edge_index;
+  typedef typename Mesh::Vertex_index Vertex_index;
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const unsigned starts = choose_parameter(get_parameter(np, internal_np::number_of_starts), 1u);
+  const std::uint32_t seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
+  if(starts <= 1)
+    return internal::optimize_single_start(pm, np);
+  internal::check_and_collect_garbage(pm);
+  const std::size_t threads =
+    (std::max)(1u, unsigned(choose_parameter(get_parameter(np, internal_np::number_of_threads), 1u)));
+  // The starts run on copies with the user's flags as plain flags (the user's maps and visitor
+  // are pm's; they follow the winner's run on pm below, which repeats the winning start).
+  auto user_features = choose_parameter(get_parameter(np, internal_np::edge_is_feature),
+                                        CGAL::Constant_property_map<Edge_index, bool>(false));
+  auto user_constrained = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
+                                           CGAL::Constant_property_map<Vertex_index, bool>(false));
+  std::vector<char> feature(pm.number_of_edges()), constrained(pm.number_of_vertices());
+  for(Edge_index e : pm.edges()) feature[std::size_t(e)] = get(user_features, e) ? 1 : 0;
+  for(Vertex_index v : pm.vertices()) constrained[std::size_t(v)] = get(user_constrained, v) ? 1 : 0;
+  auto start_seed = [seed](unsigned k) { return k == 0 ? seed : seed + std::uint32_t(k) * 0x9e3779b9u; };
+  std::vector<Base_complex_optimization_report> reports(starts);
+  internal::run_parallel_tasks(starts, threads, [&](std::size_t k, std::size_t) {
+    Mesh copy = pm;
+    std::vector<char> start_feature = feature, start_constrained = constrained; // (written back by the run)
+    constexpr bool user_points =
+      !CGAL::parameters::is_default_parameter<NamedParameters, CGAL::internal_np::vertex_point_t>::value;
+    Base_complex_optimization_visitor_base quiet;
+    auto start_np = parameters::edge_is_feature_map(internal::Flag_map<Edge_index>{&start_feature},
+                      parameters::number_of_starts(1u, parameters::number_of_threads(1u,
+                        np.vertex_is_constrained_map(internal::Flag_map<Vertex_index>{&start_constrained})
+                          .random_seed(start_seed(unsigned(k))).visitor(std::ref(quiet)))));
+    if constexpr(user_points) {
+      auto user_vpm = get_parameter(np, CGAL::internal_np::vertex_point);
+      for(Vertex_index v : copy.vertices()) copy.point(v) = get(user_vpm, v);
+      reports[k] = internal::optimize_single_start(copy, start_np.vertex_point_map(get(CGAL::vertex_point, copy)));
+    } else {
+      reports[k] = internal::optimize_single_start(copy, start_np);
+    }
+  });
+  std::size_t best = 0;
+  for(std::size_t k = 1; k < starts; ++k) {
+    const auto& a = reports[k].output;
+    const auto& b = reports[best].output;
+    if(a.base_complex.number_of_patches != b.base_complex.number_of_patches) {
+      if(a.base_complex.number_of_patches < b.base_complex.number_of_patches) best = k;
+    } else if(a.faces != b.faces) {
+      if(a.faces > b.faces) best = k;
+    } else if(reports[k].output_fidelity.hausdorff_relative < reports[best].output_fidelity.hausdorff_relative) {
+      best = k;
+    }
+  }
+  Base_complex_optimization_report r =
+    internal::optimize_single_start(pm, np.random_seed(start_seed(unsigned(best))));
+  r.starts = starts;
+  r.seed = start_seed(unsigned(best));
+  return r;
 }
 
 } // namespace Quad_mesh_structure

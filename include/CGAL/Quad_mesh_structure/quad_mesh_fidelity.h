@@ -8,6 +8,7 @@
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Kernel_traits.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
 #include <CGAL/Search_traits_adapter.h>
@@ -46,6 +47,21 @@ namespace internal {
 
 template <class Point>
 using Fidelity_kernel = typename CGAL::Kernel_traits<Point>::Kernel;
+
+// Distances are measured in plain double arithmetic: the filtered kernels' exact fallback
+// (a point on a bounding-box plane, common on the flat faces of CAD models) was a third of
+// the bound checks' time, and a distance needs no exact predicate.
+typedef CGAL::Simple_cartesian<double> Distance_kernel;
+typedef Distance_kernel::Point_3 Distance_point;
+typedef Distance_kernel::Triangle_3 Distance_triangle;
+typedef CGAL::AABB_tree<CGAL::AABB_traits<Distance_kernel,
+          CGAL::AABB_triangle_primitive<Distance_kernel, std::vector<Distance_triangle>::const_iterator> > > Distance_tree;
+
+template <class Point>
+Distance_point to_distance_point(const Point& p)
+{
+  return Distance_point(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()));
+}
 
 // The four corners of quad `f`, from the target of halfedge(f): the order in which CGAL
 // writes the face (so that corner 0-2 is the diagonal a reader of the file splits along).
@@ -99,34 +115,6 @@ Point quad_centroid(const std::array<Point, 4>& p)
                (CGAL::to_double(p[0].z()) + CGAL::to_double(p[1].z()) + CGAL::to_double(p[2].z()) + CGAL::to_double(p[3].z())) / 4);
 }
 
-// Points on triangle (a, b, c): its barycentric grid of `r` steps per side (corners and
-// edge points included), and its centroid when r = 1.
-template <class Point, class Out>
-void triangle_grid(const Point& a, const Point& b, const Point& c, int r, Out& out)
-{
-  if(r <= 1) {
-    out.push_back(a); out.push_back(b); out.push_back(c);
-    out.push_back(CGAL::centroid(a, b, c));
-    return;
-  }
-  for(int i = 0; i <= r; ++i)
-    for(int j = 0; i + j <= r; ++j) {
-      const double u = double(i) / r, v = double(j) / r, w = 1. - u - v;
-      out.push_back(Point(w * CGAL::to_double(a.x()) + u * CGAL::to_double(b.x()) + v * CGAL::to_double(c.x()),
-                          w * CGAL::to_double(a.y()) + u * CGAL::to_double(b.y()) + v * CGAL::to_double(c.y()),
-                          w * CGAL::to_double(a.z()) + u * CGAL::to_double(b.z()) + v * CGAL::to_double(c.z())));
-    }
-}
-
-// The grid resolution for a triangle of area `area` when samples should be about `spacing2`
-// (squared length) apart; bounded so that one sliver-free giant face costs at most ~500 points.
-inline int grid_resolution(double area, double spacing2)
-{
-  if(!(spacing2 > 0)) return 2;
-  const double r = std::ceil(std::sqrt(2. * area / spacing2));
-  return int((std::min)(30., (std::max)(2., r)));
-}
-
 } // namespace internal
 
 /// \ingroup PkgQuadMeshStructureOptimizerRef
@@ -138,10 +126,8 @@ template <class Point>
 class Fidelity_reference
 {
   typedef internal::Fidelity_kernel<Point> K;
-  typedef typename K::Triangle_3 Triangle;
-  typedef typename std::vector<Triangle>::const_iterator Triangle_iterator;
-  typedef CGAL::AABB_triangle_primitive<K, Triangle_iterator> Primitive;
-  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> > Tree;
+  typedef internal::Distance_triangle Triangle;
+  typedef internal::Distance_tree Tree;
   typedef CGAL::Search_traits_3<K> Base_traits;
   typedef typename CGAL::Pointer_property_map<Point>::const_type Centroid_map;
   typedef CGAL::Search_traits_adapter<std::size_t, Centroid_map, Base_traits> Traits;
@@ -158,8 +144,10 @@ public:
       const auto p = internal::quad_corners(f, g);
       areas_.push_back(internal::quad_area(p));
       centroids_.push_back(internal::quad_centroid(p));
-      triangles_.emplace_back(p[0], p[1], p[2]);
-      triangles_.emplace_back(p[0], p[2], p[3]);
+      const auto d0 = internal::to_distance_point(p[0]), d1 = internal::to_distance_point(p[1]),
+                 d2 = internal::to_distance_point(p[2]), d3 = internal::to_distance_point(p[3]);
+      triangles_.emplace_back(d0, d1, d2);
+      triangles_.emplace_back(d0, d2, d3);
       folded_ += internal::is_folded_quad(p) ? 1 : 0;
       for(const Point& q : p) bbox_ += q.bbox();
     }
@@ -207,25 +195,37 @@ public:
     const double local = local_area(internal::quad_centroid(p));
     return internal::quad_area(p) / (std::max)(local, 1e-300);
   }
-  /// The distance from `p` to the reference surface.
-  double distance(const Point& p) const { return tree_ ? std::sqrt(CGAL::to_double(tree_->squared_distance(p))) : 0.; }
-  /// The same, searched first within the distance to `hint`, a point of the surface near `p`.
-  double distance(const Point& p, const Point& hint) const
+  /// Whether the growth of a quad with corners `p` exceeds `bound`; the neighbour search only
+  /// for quads larger than `bound` times the median area (the local area is never smaller).
+  bool grows_beyond(const std::array<Point, 4>& p, double bound) const
   {
-    return tree_ ? std::sqrt(CGAL::to_double(CGAL::squared_distance(p, tree_->closest_point(p, hint)))) : 0.;
+    const double a = internal::quad_area(p);
+    if(a <= bound * median_area_) return false;
+    return a > bound * (std::max)(local_area(internal::quad_centroid(p)), 1e-300);
   }
-  /// Its closest point to `p`.
-  Point closest_point(const Point& p) const { return tree_->closest_point(p); }
-  /// The same, searched first within the distance to `hint`, a point of the surface.
-  Point closest_point(const Point& p, const Point& hint) const { return tree_->closest_point(p, hint); }
+  /// The distance from `p` to the reference surface.
+  double distance(const Point& p) const
+  {
+    return tree_ ? std::sqrt(tree_->squared_distance(internal::to_distance_point(p))) : 0.;
+  }
+  /// Its closest point to `p` (in double precision), searched first within the distance to
+  /// `hint`, a point of the surface.
+  internal::Distance_point closest_point(const internal::Distance_point& p, const internal::Distance_point& hint) const
+  {
+    return tree_->closest_point(p, hint);
+  }
+  /// Its closest point to `p` (in double precision).
+  internal::Distance_point closest_point(const internal::Distance_point& p) const { return tree_->closest_point(p); }
+  /// Its triangles in CGAL's AABB tree.
+  const internal::Distance_tree& tree() const { return *tree_; }
   /// The length of the reference's bounding-box diagonal.
   double diagonal() const { return diagonal_; }
   /// The reference's median quad area.
   double median_area() const { return median_area_; }
   /// The reference's folded quads.
   std::size_t folded_quads() const { return folded_; }
-  /// The reference's triangles (quads split along 0-2).
-  const std::vector<Triangle>& triangles() const { return triangles_; }
+  /// The reference's triangles (quads split along 0-2), in double precision.
+  const std::vector<internal::Distance_triangle>& triangles() const { return triangles_; }
 
 private:
   std::vector<double> areas_;
@@ -242,23 +242,51 @@ namespace internal {
 
 // The distance from the triangles `from` to the surface `to` (an AABB tree of triangles):
 // the largest over barycentric grid points about `spacing` apart on each triangle.
-template <class Triangle, class Tree>
-double directed_distance(const std::vector<Triangle>& from, const Tree& to, double spacing)
+// The largest distance from points of triangle `t` to the surface in `to`, by branch and
+// bound on the distance being 1-Lipschitz: a piece of the triangle whose centroid c is at
+// distance d and whose corners are at most R from c holds no point farther than d + R, so it is
+// dropped when d + R <= `known` (a distance already reached, or a bound one only wants to know
+// is kept), and split into four otherwise, down to pieces with R <= `tolerance`. Returns the
+// largest centroid distance found (at least `known` if nothing exceeds it, then `known`), so
+// the true largest distance is at most the result + `tolerance`. Stops as soon as a distance
+// exceeds `stop`. `hint` is a point of the surface near `t` (updated).
+inline double triangle_distance_bound(const Distance_triangle& t, const Distance_tree& to, double known,
+                                      double tolerance, double stop, Distance_point& hint)
 {
-  typedef typename Kernel_traits<typename Triangle::R::Point_3>::Kernel::Point_3 Point;
-  std::vector<Point> pts;
-  double worst2 = 0;
-  for(const Triangle& t : from) {
-    pts.clear();
-    const double area = std::sqrt(CGAL::to_double(t.squared_area()));
-    internal::triangle_grid(t[0], t[1], t[2], internal::grid_resolution(area, spacing * spacing), pts);
-    Point hint = to.closest_point(pts.front());
-    for(const Point& p : pts) {
-      hint = to.closest_point(p, hint);
-      worst2 = (std::max)(worst2, CGAL::to_double(CGAL::squared_distance(p, hint)));
-    }
+  struct Piece { Distance_point a, b, c; };
+  Piece stack[64];
+  int n = 0;
+  stack[n++] = Piece{t[0], t[1], t[2]};
+  double best = known;
+  while(n > 0) {
+    const Piece q = stack[--n];
+    const Distance_point c = CGAL::centroid(q.a, q.b, q.c);
+    hint = to.closest_point(c, hint);
+    const double d = std::sqrt(CGAL::squared_distance(c, hint));
+    if(d > best) best = d;
+    if(d > stop) return d;
+    const double r = std::sqrt((std::max)({CGAL::squared_distance(c, q.a), CGAL::squared_distance(c, q.b),
+                                           CGAL::squared_distance(c, q.c)}));
+    if(d + r <= best || r <= tolerance || n + 4 > 64) continue;
+    const Distance_point ab = CGAL::midpoint(q.a, q.b), bc = CGAL::midpoint(q.b, q.c), ca = CGAL::midpoint(q.c, q.a);
+    stack[n++] = Piece{q.a, ab, ca};
+    stack[n++] = Piece{ab, q.b, bc};
+    stack[n++] = Piece{ca, bc, q.c};
+    stack[n++] = Piece{ab, bc, ca};
   }
-  return std::sqrt(worst2);
+  return best;
+}
+
+// The largest distance from the triangles `from` to the surface `to`, to within `tolerance`
+// (see triangle_distance_bound()).
+inline double directed_distance(const std::vector<Distance_triangle>& from, const Distance_tree& to, double tolerance)
+{
+  if(from.empty()) return 0;
+  Distance_point hint = to.closest_point(from.front()[0]);
+  double best = 0;
+  for(const Distance_triangle& t : from)
+    best = triangle_distance_bound(t, to, best, tolerance, (std::numeric_limits<double>::infinity)(), hint);
+  return best;
 }
 
 // numpy's percentile with linear interpolation.
@@ -276,17 +304,18 @@ inline double percentile(std::vector<double> v, double q)
 
 /// \ingroup PkgQuadMeshStructureOptimizerRef
 /// The fidelity figures of the quad mesh `g` against `reference`. The Hausdorff distance is
-/// the larger of the two directed distances, each the largest distance from points sampled
-/// on one surface (a barycentric grid on every triangle, points at most `spacing` times the
-/// reference's diagonal apart, default 1/400) to the other surface, computed exactly with
-/// CGAL's AABB tree (the two directions on two threads if `two_threads`); it agrees with an area-uniform sampling of 300,000 points per surface
+/// the larger of the two directed distances, each the largest distance from a point of one
+/// surface to the other, found by branch and bound over the triangles (the distance to a
+/// surface is 1-Lipschitz; pieces are split until they are `spacing` / 2 times the reference's
+/// diagonal across, default 1/400, so the result is below the true distance by at most that)
+/// with exact point-triangle distances from CGAL's AABB tree (the two directions on two
+/// threads if `two_threads`); it agrees with an area-uniform sampling of 300,000 points per surface
 /// to within a few 1/10,000 of the diagonal on the shared meshes.
 template <class FaceGraph, class Point>
 Quad_mesh_fidelity compute_quad_mesh_fidelity(const Fidelity_reference<Point>& reference, const FaceGraph& g,
                                               double spacing = 1. / 400, bool two_threads = false)
 {
-  typedef internal::Fidelity_kernel<Point> K;
-  typedef typename K::Triangle_3 Triangle;
+  typedef internal::Distance_triangle Triangle;
   Quad_mesh_fidelity r;
   std::vector<Triangle> tris;
   std::vector<double> growth;
@@ -295,20 +324,19 @@ Quad_mesh_fidelity compute_quad_mesh_fidelity(const Fidelity_reference<Point>& r
     const auto p = internal::quad_corners(f, g);
     r.folded_quads += internal::is_folded_quad(p) ? 1 : 0;
     growth.push_back(reference.growth(p));
-    tris.emplace_back(p[0], p[1], p[2]);
-    tris.emplace_back(p[0], p[2], p[3]);
+    const auto d0 = internal::to_distance_point(p[0]), d1 = internal::to_distance_point(p[1]),
+               d2 = internal::to_distance_point(p[2]), d3 = internal::to_distance_point(p[3]);
+    tris.emplace_back(d0, d1, d2);
+    tris.emplace_back(d0, d2, d3);
   }
   if(growth.empty() || !(reference.diagonal() > 0)) return r;
   r.size_growth_max = *std::max_element(growth.begin(), growth.end());
   r.size_growth_p99 = internal::percentile(growth, 99);
-  typedef typename std::vector<Triangle>::const_iterator Iterator;
-  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, Iterator> > > Tree;
-  Tree tree(tris.begin(), tris.end());
+  internal::Distance_tree tree(tris.begin(), tris.end());
   tree.accelerate_distance_queries();
-  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, Iterator> > > Reference_tree;
-  Reference_tree reference_tree(reference.triangles().begin(), reference.triangles().end());
+  internal::Distance_tree reference_tree(reference.triangles().begin(), reference.triangles().end());
   reference_tree.accelerate_distance_queries();
-  const double h = spacing * reference.diagonal();
+  const double h = 0.5 * spacing * reference.diagonal(); // (the largest distance is found to within h)
   double forward = 0;
   std::thread other;
   if(two_threads)

@@ -41,11 +41,9 @@ class Fidelity_monitor
   typedef CGAL::Surface_mesh<Point> Mesh;
   typedef typename Mesh::Vertex_index Vertex_index;
   typedef typename Mesh::Face_index Face_index;
-  typedef Fidelity_kernel<Point> K;
-  typedef typename K::Triangle_3 Triangle;
-  typedef typename std::vector<Triangle>::const_iterator Triangle_iterator;
-  typedef CGAL::AABB_triangle_primitive<K, Triangle_iterator> Primitive;
-  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> > Tree;
+  typedef Distance_triangle Triangle;
+  typedef Distance_tree Tree;
+  typedef Distance_point DPoint;
 
 public:
   struct Bounds
@@ -81,18 +79,26 @@ public:
     limit_ = 0.9 * bounds_.maximum_hausdorff_distance * reference_.diagonal();
     spacing_ = reference_.diagonal() / 400.;
     auto uid = m.template add_property_map<Face_index, std::uint32_t>("f:qms_fidelity_uid", 0).first;
-    // Samples of the input: each quad's corners, edge midpoints and centre (the final check
-    // samples densely; where the input is far from the output is mostly at its corners and
-    // creases).
+    // Samples of the input: its vertices, edge midpoints and quad centres, each once, owned by
+    // a face it lies on (the final check samples densely; where the input is far from the
+    // output is mostly at its corners and creases).
     for(Face_index f : m.faces()) {
       uid[f] = next_uid_++;
-      const auto p = quad_corners(f, m);
-      for(int k = 0; k < 4; ++k) {
-        samples_.push_back(p[k]);
-        samples_.push_back(CGAL::midpoint(p[k], p[(k + 1) % 4]));
-      }
-      samples_.push_back(quad_centroid(p));
-      owner_.insert(owner_.end(), 9, uid[f]);
+      samples_.push_back(to_distance_point(quad_centroid(quad_corners(f, m))));
+      owner_.push_back(uid[f]);
+    }
+    for(auto e : m.edges()) {
+      auto h = m.halfedge(e);
+      if(m.is_border(h)) h = m.opposite(h);
+      samples_.push_back(to_distance_point(CGAL::midpoint(m.point(m.source(h)), m.point(m.target(h)))));
+      owner_.push_back(uid[m.face(h)]);
+    }
+    for(Vertex_index x : m.vertices()) {
+      auto h = m.halfedge(x);
+      if(m.is_border(h)) h = m.opposite(m.next(h)); // (a halfedge into x with a face)
+      if(m.is_border(h)) continue;
+      samples_.push_back(to_distance_point(m.point(x)));
+      owner_.push_back(uid[m.face(h)]);
     }
     distance_.assign(samples_.size(), 0.);
     folded_ = reference_.folded_quads();
@@ -112,15 +118,14 @@ public:
       uid[f] = next_uid_++;
       const auto p = quad_corners(f, m);
       folded_ += is_folded_quad(p) ? 1 : 0;
-      tris.emplace_back(p[0], p[1], p[2]);
-      tris.emplace_back(p[0], p[2], p[3]);
+      add_triangles(p, tris);
       tri_uid.insert(tri_uid.end(), 2, uid[f]);
     }
     Tree tree(tris.begin(), tris.end());
     tree.accelerate_distance_queries();
     for(std::size_t i = 0; i < samples_.size(); ++i) {
       const auto c = tree.closest_point_and_primitive(samples_[i]);
-      distance_[i] = std::sqrt(CGAL::to_double(CGAL::squared_distance(samples_[i], c.first)));
+      distance_[i] = std::sqrt(CGAL::squared_distance(samples_[i], c.first));
       owner_[i] = tri_uid[std::size_t(c.second - tris.begin())];
     }
   }
@@ -150,38 +155,29 @@ public:
     std::size_t folded_before = 0, folded_after = 0;
     for(Face_index f : old_faces) folded_before += is_folded_quad(quad_corners(f, before)) ? 1 : 0;
     std::vector<Triangle> changed;
-    double growth = 0;
+    bool grown = false;
     for(Face_index f : new_faces) {
       const auto p = quad_corners(f, after);
       folded_after += is_folded_quad(p) ? 1 : 0;
-      if(bounds_.enabled) growth = (std::max)(growth, reference_.growth(p));
-      changed.emplace_back(p[0], p[1], p[2]);
-      changed.emplace_back(p[0], p[2], p[3]);
+      grown = grown || (bounds_.enabled && reference_.grows_beyond(p, bounds_.maximum_size_growth));
+      add_triangles(p, changed);
     }
     v.folded_after = folded_ + folded_after - (std::min)(folded_ + folded_after, folded_before);
     if(bounds_.enabled && bounds_.no_new_folded_quads && v.folded_after > reference_.folded_quads()) {
       v.failed = Fidelity_bound::folded_quads;
       return v;
     }
-    if(bounds_.enabled && growth > bounds_.maximum_size_growth) {
+    if(grown) {
       v.failed = Fidelity_bound::size_growth;
       return v;
     }
     // Towards the input: the changed faces only (every other face was within the bound).
     if(bounds_.enabled && !changed.empty()) {
-      std::vector<Point> pts;
-      Point hint = reference_.closest_point(changed.front()[0]); // (each query starts from the last)
-      const double limit2 = limit_ * limit_;
+      DPoint hint = reference_.closest_point(changed.front()[0]); // (each query starts from the last)
       for(const Triangle& t : changed) {
-        pts.clear();
-        const double area = std::sqrt(CGAL::to_double(t.squared_area()));
-        triangle_grid(t[0], t[1], t[2], grid_resolution(area, 16 * spacing_ * spacing_), pts);
-        for(const Point& p : pts) {
-          hint = reference_.closest_point(p, hint);
-          if(CGAL::to_double(CGAL::squared_distance(p, hint)) > limit2) {
-            v.failed = Fidelity_bound::hausdorff_distance;
-            return v;
-          }
+        if(triangle_distance_bound(t, reference_.tree(), limit_, 0.5 * spacing_, limit_, hint) > limit_) {
+          v.failed = Fidelity_bound::hausdorff_distance;
+          return v;
         }
       }
     }
@@ -194,32 +190,25 @@ public:
     for(Face_index f : old_faces) stale.push_back(uid_before[f]);
     std::sort(stale.begin(), stale.end());
     for(Face_index f : new_faces) uid_after[f] = v.next_uid++;
-    std::vector<char> grown = region_after;
-    grow_flags(after, grown, 2);
+    std::vector<char> around = region_after;
+    grow_flags(after, around, 2);
     std::vector<Triangle> local;
     std::vector<std::uint32_t> local_uid;
     for(Face_index f : after.faces()) {
       bool touches = false;
-      for(Vertex_index x : vertices_around_face(after.halfedge(f), after)) touches = touches || grown[std::size_t(x)];
+      for(Vertex_index x : vertices_around_face(after.halfedge(f), after)) touches = touches || around[std::size_t(x)];
       if(!touches) continue;
-      const auto p = quad_corners(f, after);
-      local.emplace_back(p[0], p[1], p[2]);
-      local.emplace_back(p[0], p[2], p[3]);
+      add_triangles(quad_corners(f, after), local);
       local_uid.insert(local_uid.end(), 2, uid_after[f]);
     }
     if(local.empty()) return v;
-    // (No kd-tree for the distance queries: building one per check cost more than it saved;
-    // each query starts from the previous answer instead, the samples of a quad being next to
-    // each other.)
     Tree tree(local.begin(), local.end());
-    bool first = true;
+    tree.accelerate_distance_queries();
     typename Tree::Point_and_primitive_id c;
     for(std::size_t i = 0; i < samples_.size(); ++i) {
       if(!std::binary_search(stale.begin(), stale.end(), owner_[i])) continue;
-      c = first ? tree.closest_point_and_primitive(samples_[i], std::make_pair(local.front()[0], local.begin()))
-                : tree.closest_point_and_primitive(samples_[i], c);
-      first = false;
-      const double d = std::sqrt(CGAL::to_double(CGAL::squared_distance(samples_[i], c.first)));
+      c = tree.closest_point_and_primitive(samples_[i]);
+      const double d = std::sqrt(CGAL::squared_distance(samples_[i], c.first));
       if(bounds_.enabled && d > limit_) {
         v.failed = Fidelity_bound::hausdorff_distance;
         return v;
@@ -243,6 +232,13 @@ public:
   }
 
 private:
+  static void add_triangles(const std::array<Point, 4>& p, std::vector<Triangle>& out)
+  {
+    const DPoint d0 = to_distance_point(p[0]), d1 = to_distance_point(p[1]), d2 = to_distance_point(p[2]),
+                 d3 = to_distance_point(p[3]);
+    out.emplace_back(d0, d1, d2);
+    out.emplace_back(d0, d2, d3);
+  }
   template <class M>
   static void grow_flags(const M& m, std::vector<char>& flags, std::size_t rings)
   {
@@ -262,7 +258,7 @@ private:
   const Fidelity_reference<Point>& reference_;
   Bounds bounds_;
   double limit_ = 0, spacing_ = 0;
-  std::vector<Point> samples_;
+  std::vector<DPoint> samples_;
   std::vector<double> distance_;
   std::vector<std::uint32_t> owner_;
   std::uint32_t next_uid_ = 0;
