@@ -284,6 +284,13 @@ inline double directed_distance(const std::vector<Distance_triangle>& from, cons
   if(from.empty()) return 0;
   Distance_point hint = to.closest_point(from.front()[0]);
   double best = 0;
+  // A first lower bound from every triangle's centroid, so that the branch and bound prunes
+  // from the start (with 0 it split the first triangles down to the tolerance).
+  for(const Distance_triangle& t : from) {
+    const Distance_point c = CGAL::centroid(t[0], t[1], t[2]);
+    hint = to.closest_point(c, hint);
+    best = (std::max)(best, std::sqrt(CGAL::squared_distance(c, hint)));
+  }
   for(const Distance_triangle& t : from)
     best = triangle_distance_bound(t, to, best, tolerance, (std::numeric_limits<double>::infinity)(), hint);
   return best;
