@@ -718,12 +718,15 @@ public:
   // `positions_ready` is called once the round has detected and matched its helices and
   // built its layout, before anything reads or writes a position of `m` (the last round's
   // smoothing may run until then: those steps read the connectivity only).
-  // `accept(op)` has the last word on an improving candidate (the bounds): a candidate it
-  // refuses leaves the pool and the next best is taken.
+  // `accept(ops)` has the last word on improving candidates (the bounds): given the next
+  // candidates in the order they would be tried one by one, it returns the position of the
+  // first it accepts (or npos); those before it leave the pool and the next best are taken.
+  // The batches hold up to `settings_.threads` candidates, checked at once: the same choice as
+  // one at a time.
   std::size_t pooled_round(Mesh& m, std::size_t patches, std::size_t operations, std::uint32_t seed,
                            Q_helix_detection_result<Mesh>& detection,
                            const std::function<void()>& positions_ready,
-                           const std::function<bool(const GP_operator<Mesh>&)>& accept)
+                           const std::function<std::size_t(const std::vector<const GP_operator<Mesh>*>&)>& accept)
   {
     const std::size_t npos = (std::numeric_limits<std::size_t>::max)();
     CGAL::Real_timer timer;
@@ -992,20 +995,38 @@ public:
       std::priority_queue<Key> heap;
       for(std::size_t i = 0; i < pool_.size(); ++i)
         if(pool_[i].alive) heap.push(key(i));
-      while(!heap.empty()) {
+      // The batch: current improving entries in heap order, up to the first stale one (a
+      // refresh is done only when the entries before it were refused, as one by one).
+      std::vector<std::size_t> batch;
+      std::vector<const GP_operator<Mesh>*> ops;
+      bool last = false;
+      auto try_batch = [&]() {
+        if(batch.empty()) return false;
+        ops.clear();
+        for(std::size_t b : batch) ops.push_back(&pool_[b].e.op);
+        const std::size_t k = accept(ops);
+        for(std::size_t j = 0; j < batch.size() && j < k; ++j) pool_[batch[j]].alive = false; // outside the bounds
+        if(k != npos) { chosen = batch[k]; return true; }
+        batch.clear();
+        return false;
+      };
+      while(!heap.empty() && !last) {
         const std::size_t i = npos - heap.top().second;
-        heap.pop();
         Pooled& p = pool_[i];
-        if(!p.alive) continue;
+        if(!p.alive) { heap.pop(); continue; }
         if(p.evaluated_at != operations) {
+          if(try_batch()) return;
+          heap.pop();
           refresh_all(std::vector<std::size_t>(1, i));
           if(p.alive) heap.push(key(i));
           continue;
         }
-        if(!is_improving(p.e)) break;
-        if(accept(p.e.op)) { chosen = i; break; }
-        p.alive = false; // outside the bounds: the next best
+        heap.pop();
+        if(!is_improving(p.e)) { last = true; break; }
+        batch.push_back(i);
+        if(batch.size() >= (std::max)(std::size_t(1), settings_.threads) && try_batch()) return;
       }
+      try_batch();
     };
     select();
     // Large meshes: the helices beyond the bound, `bound` at a time, until one improves.
@@ -1041,9 +1062,13 @@ public:
         if(pool_[i].alive && is_improving(pool_[i].e)) improving.push_back(i);
       std::stable_sort(improving.begin(), improving.end(),
                        [&](std::size_t a, std::size_t b) { return pool_[a].e.score > pool_[b].e.score; });
-      for(std::size_t i : improving) {
-        if(accept(pool_[i].e.op)) { chosen = i; break; }
-        pool_[i].alive = false;
+      const std::size_t per_batch = (std::max)(std::size_t(1), settings_.threads);
+      for(std::size_t b = 0; b < improving.size() && chosen == npos; b += per_batch) {
+        std::vector<const GP_operator<Mesh>*> ops;
+        for(std::size_t j = b; j < improving.size() && j < b + per_batch; ++j) ops.push_back(&pool_[improving[j]].e.op);
+        const std::size_t k = accept(ops);
+        for(std::size_t j = 0; j < ops.size() && j < k; ++j) pool_[improving[b + j]].alive = false;
+        if(k != npos) chosen = improving[b + k];
       }
     }
     lanes_.clear(); // the copies describe this round's mesh only
@@ -1158,7 +1183,7 @@ public:
       finder->rollback();
       if(!is_improving(c))
         continue;
-      if(!accept(c.op)) {
+      if(accept(std::vector<const GP_operator<Mesh>*>(1, &c.op)) != 0) {
         pool_[i].alive = false;
         continue;
       }
@@ -1600,28 +1625,44 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
     std::unique_ptr<Mesh> accepted;                       // the copy of the last accepted candidate
     typename internal::Fidelity_monitor<Point>::Verdict accepted_verdict;
     std::array<std::size_t, 5> round_rejections{};        // by internal::Fidelity_bound
-    auto accept = [&](const GP_operator<Mesh>& op) -> bool {
-      CGAL::Real_timer t;
-      t.start();
+    // One candidate's check, touching nothing shared (several run at once, see pooled_round()).
+    struct Checked
+    {
+      std::unique_ptr<Mesh> mesh;
+      typename internal::Fidelity_monitor<Point>::Verdict verdict;
+      bool executed = false;
+    };
+    auto check_one = [&](const GP_operator<Mesh>& op, Checked& c) {
       std::vector<char> region(pm.num_vertices(), 0);
       Optimizer::block_around(pm, op, region);
       internal::grow_vertex_flags(pm, region, 2);
-      std::unique_ptr<Mesh> trial(new Mesh(pm));
-      if(!execute_gp_operator(*trial, op, optimizer.gp_parameters(*trial)))
-        return false; // (cannot differ from its trial execution; kept as a guard)
-      std::vector<char> region_after = internal::collect_garbage_keeping_flags(*trial, region);
+      c.mesh.reset(new Mesh(pm));
+      c.executed = bool(execute_gp_operator(*c.mesh, op, optimizer.gp_parameters(*c.mesh)));
+      if(!c.executed) return; // (cannot differ from its trial execution; kept as a guard)
+      std::vector<char> region_after = internal::collect_garbage_keeping_flags(*c.mesh, region);
       if(smoothing > 0)
-        internal::smooth_tangentially_some(*trial, reference, smoothing_np(*trial), &region_after);
-      auto verdict = monitor.check(pm, region, *trial, region_after);
+        internal::smooth_tangentially_some(*c.mesh, reference, smoothing_np(*c.mesh), &region_after);
+      c.verdict = monitor.check(pm, region, *c.mesh, region_after);
+    };
+    auto accept = [&](const std::vector<const GP_operator<Mesh>*>& ops) -> std::size_t {
+      CGAL::Real_timer t;
+      t.start();
+      std::vector<Checked> checked(ops.size());
+      internal::run_parallel_tasks(ops.size(), settings.threads,
+                                   [&](std::size_t k, std::size_t) { check_one(*ops[k], checked[k]); });
       t.stop();
       report.seconds_smoothing += t.time();
-      if(!verdict) {
-        ++round_rejections[std::size_t(verdict.failed)];
-        return false;
+      for(std::size_t k = 0; k < ops.size(); ++k) {
+        if(!checked[k].executed) continue;
+        if(!checked[k].verdict) {
+          ++round_rejections[std::size_t(checked[k].verdict.failed)];
+          continue;
+        }
+        accepted = std::move(checked[k].mesh);
+        accepted_verdict = std::move(checked[k].verdict);
+        return k;
       }
-      accepted = std::move(trial);
-      accepted_verdict = std::move(verdict);
-      return true;
+      return (std::numeric_limits<std::size_t>::max)();
     };
     // After the accepted operator was applied to pm (and its garbage collected, as on the
     // copy): pm takes the copy's smoothed positions, the monitor its figures.
