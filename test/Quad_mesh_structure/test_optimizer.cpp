@@ -1175,17 +1175,30 @@ TEST(UniformRefinement, OpenSubdividedCubeKeepsItsBoundary)
   CGAL::Euler::remove_face(halfedge(*open.faces().begin(), open), open);
   open.collect_garbage();
   Mesh coarse = open;
-  const Report rc = QMS::optimize_base_complex(coarse, QMS::parameters::maximum_hausdorff_distance(1.0));
+  // (Distance and size bounds lifted: twice refined and relaxed, the straightened cube's quads
+  // grow to 4.7 times the sheared input's, which the default bound refuses, tested below.)
+  const auto lifted = QMS::parameters::maximum_size_growth(16.0, QMS::parameters::maximum_hausdorff_distance(1.0));
+  const Report rc = QMS::optimize_base_complex(coarse, lifted);
   ASSERT_GE(rc.operations, 1u);
+  {
+    Mesh m = catmull_clark(open, 2);
+    const Mesh input = m;
+    const Report r = QMS::optimize_base_complex(m, QMS::parameters::maximum_hausdorff_distance(1.0));
+    const QMS::Quad_mesh_fidelity f = QMS::compute_quad_mesh_fidelity(QMS::Fidelity_reference<K::Point_3>(input), m);
+    EXPECT_LE(f.size_growth_max, 4.0) << r.stopped_by;
+    EXPECT_LE(f.folded_quads, 0u);
+  }
   for(int levels : {1, 2}) {
     SCOPED_TRACE(levels);
     Mesh m = catmull_clark(open, levels);
     const Invariants before(m);
-    const Report r = QMS::optimize_base_complex(m, QMS::parameters::maximum_hausdorff_distance(1.0));
+    const Report r = QMS::optimize_base_complex(m, lifted);
     EXPECT_EQ(before.violations(m), "");
     EXPECT_EQ(r.refinement_levels, std::size_t(levels));
     EXPECT_EQ(r.output.boundary_edges, r.input.boundary_edges);
-    EXPECT_EQ(r.output.base_complex.number_of_patches, rc.output.base_complex.number_of_patches);
+    EXPECT_EQ(r.output.base_complex.number_of_patches, rc.output.base_complex.number_of_patches)
+      << r.stopped_by << ": folded " << r.output_fidelity.folded_quads << ", growth " << r.output_fidelity.size_growth_max
+      << ", Hausdorff " << r.output_fidelity.hausdorff_relative;
     EXPECT_EQ(count_patches(m), rc.output.base_complex.number_of_patches);
     std::size_t scale = levels == 1 ? 4 : 16;
     EXPECT_EQ(m.number_of_faces(), scale * coarse.number_of_faces());

@@ -1976,6 +1976,7 @@ Base_complex_optimization_report optimize_single_start(CGAL::Surface_mesh<Point>
     report.refinement_levels = levels.size();
     for(auto& t : report.trajectory) t.faces *= scale;
     if(report.operations == 0) { // nothing applied: pm stays as it is
+      report.input_fidelity = report.output_fidelity = internal::size_figures(Fidelity_reference<Point>(pm), pm);
       report.input = compute_quad_mesh_statistics(pm, parameters::edge_is_feature_map(user_features));
       report.input_q_helices = detect_q_helices(pm).helices.size();
       report.output = report.input;
@@ -2015,6 +2016,26 @@ Base_complex_optimization_report optimize_single_start(CGAL::Surface_mesh<Point>
     // The figures before pm changes: nothing after the copy below can throw but the copy.
     report.input = compute_quad_mesh_statistics(pm, parameters::edge_is_feature_map(user_features));
     report.input_q_helices = detect_q_helices(pm).helices.size();
+    // The bounds held on the coarse mesh against the coarse input; the refined result is
+    // checked whole against the input itself, and left out if it fails.
+    const auto bounds = internal::fidelity_bounds_of<Point>(np);
+    const Fidelity_reference<Point> fine_reference(pm);
+    report.input_fidelity = internal::size_figures(fine_reference, pm);
+    report.output_fidelity = compute_quad_mesh_fidelity(fine_reference, refined, 1. / 400,
+      choose_parameter(get_parameter(np, internal_np::number_of_threads), 1u) > 1);
+    if(bounds.enabled &&
+       ((bounds.no_new_folded_quads && report.output_fidelity.folded_quads > fine_reference.folded_quads()) ||
+        report.output_fidelity.size_growth_max > bounds.maximum_size_growth ||
+        report.output_fidelity.hausdorff_relative > bounds.maximum_hausdorff_distance)) {
+      report.output = report.input;
+      report.output_q_helices = report.input_q_helices;
+      report.operations = 0;
+      report.trajectory.resize(1);
+      report.stopped_by = "final_check";
+      report.output_fidelity = report.input_fidelity;
+      report.seconds = total.time();
+      return report;
+    }
     report.output = compute_quad_mesh_statistics(refined,
                       parameters::edge_is_feature_map(internal::Flag_map<Edge_index>{&feature}));
     report.output_q_helices = detect_q_helices(refined).helices.size();
