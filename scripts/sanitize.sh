@@ -42,7 +42,9 @@ exclude='^consumer_project$|_NOT_BUILT$'
 # take minutes each under ASan; they run unsanitized in scripts/test.sh, and the sanitized
 # run keeps the optimizer's cubes, budget, strong-guarantee and determinism tests (the thread
 # test on botijo and 4 fertility operators; its whole runs, ThreadsDoNotChangeLongRuns, not).
-slow=${SANITIZE_SLOW_TESTS-'^GPSearch\.(EveryStartOnFandisk|RandomStartsOnFertility)$|^(AllSharedMeshes|SharedAndGenerated)/Optimizer(OnSharedMesh|EveryOperator)\.|^OptimizerSharedMeshes\.(FertilityFullRun|FertilityBeatsThePapersPointOnBothAxes|DrillholeAlreadyOptimizedStaysWithin216Patches)$|^OptimizerDeterminism\.ThreadsDoNotChangeLongRuns$|^OptimizerFeatures\.|^OptimizerStrongGuarantee\.VisitorThrowRestoresMeshAndUserMap$'}
+# The bounded whole runs of test_fidelity (FidelityBounds.*) and the subdivided botijo, whose
+# refused candidates are each executed, smoothed and checked, take minutes each as well.
+slow=${SANITIZE_SLOW_TESTS-'^GPSearch\.(EveryStartOnFandisk|RandomStartsOnFertility)$|^(AllSharedMeshes|SharedAndGenerated)/Optimizer(OnSharedMesh|EveryOperator)\.|^OptimizerSharedMeshes\.(FertilityFullRun|FertilityBeatsThePapersPointOnBothAxes|DrillholeAlreadyOptimizedStaysWithin216Patches)$|^OptimizerDeterminism\.ThreadsDoNotChangeLongRuns$|^OptimizerFeatures\.|^OptimizerStrongGuarantee\.VisitorThrowRestoresMeshAndUserMap$|^FidelityBounds\.|^UniformRefinement\.SubdividedBotijoMatchesItsCoarseOptimization$'}
 [ -n "$slow" ] && exclude="$exclude|$slow"
 [ -n "${SANITIZE_CTEST_EXCLUDE:-}" ] && exclude="$exclude|$SANITIZE_CTEST_EXCLUDE"
 echo "sanitize: ctest -E '$exclude'"

@@ -473,8 +473,13 @@ TEST(OptimizerDeterminism, SameSeedSameBytes)
       ASSERT_TRUE(qms_test::read_shared_mesh(c.name, b));
     }
     ASSERT_EQ(off_string(a), off_string(b));
-    // Two operations are enough to tell (fertility with seed 1 is slow to run fully).
-    const auto np = QMS::parameters::maximum_number_of_operations(std::size_t(2), CGAL::parameters::random_seed(c.seed));
+    // Two operations are enough to tell (fertility with seed 1 is slow to run fully). The cube
+    // and botijo without the bounds: the cube's repair moves it by more than the distance
+    // bound, and botijo's bounded checks take minutes under the sanitizers (fertility runs
+    // with them).
+    const bool bounded = c.name == "fertility_3357q.off";
+    const auto np = QMS::parameters::maximum_number_of_operations(std::size_t(2),
+                      QMS::parameters::respect_fidelity_bounds(bounded, CGAL::parameters::random_seed(c.seed)));
     const Report ra = QMS::optimize_base_complex(a, np);
     const Report rb = QMS::optimize_base_complex(b, np);
     EXPECT_LE(ra.operations, 2u) << "maximum_number_of_operations(2) exceeded";
@@ -491,16 +496,20 @@ TEST(OptimizerDeterminism, SameSeedSameBytes)
 // number_of_threads: the helper threads search and trial-execute on their own copies of the
 // mesh and the results are merged in the serial order, so the output must be the same bytes
 // and the report the same figures.
-static void expect_same_result_with_threads(const std::string& name, std::size_t budget, unsigned int threads)
+static void expect_same_result_with_threads(const std::string& name, std::size_t budget, unsigned int threads,
+                                            bool bounded = true)
 {
   SCOPED_TRACE(name + " with " + std::to_string(threads) + " threads");
   Mesh a, b;
   ASSERT_TRUE(qms_test::read_shared_mesh(name, a));
   b = a;
   const Report ra = QMS::optimize_base_complex(a, QMS::parameters::maximum_number_of_operations(budget,
-                                                    QMS::parameters::number_of_threads(1u)));
+                                                    QMS::parameters::number_of_threads(1u,
+                                                    QMS::parameters::respect_fidelity_bounds(bounded))));
   const Report rb = QMS::optimize_base_complex(b, QMS::parameters::maximum_number_of_operations(budget,
-                                                    QMS::parameters::number_of_threads(threads)));
+                                                    QMS::parameters::number_of_threads(threads,
+                                                    QMS::parameters::respect_fidelity_bounds(bounded))));
+  EXPECT_EQ(ra.rejections, rb.rejections);
   EXPECT_GT(ra.operations, 0u);
   EXPECT_EQ(ra.operations, rb.operations);
   EXPECT_EQ(ra.rounds, rb.rounds);
@@ -521,7 +530,10 @@ static void expect_same_result_with_threads(const std::string& name, std::size_t
 // second, also under the sanitizers; 3 threads on 2 cores exercise more lanes than cores.
 TEST(OptimizerDeterminism, ThreadsDoNotChangeTheResult)
 {
-  expect_same_result_with_threads("botijo_miq_qex_1056q.obj", (std::numeric_limits<std::size_t>::max)(), 2);
+  // Botijo to the end without the bounds (stuck rounds, the look-ahead; bounded, its refused
+  // candidates take minutes under the sanitizers: ThreadsDoNotChangeLongRuns); fertility's
+  // first operators with them (the batches of bound checks on the threads).
+  expect_same_result_with_threads("botijo_miq_qex_1056q.obj", (std::numeric_limits<std::size_t>::max)(), 2, false);
   expect_same_result_with_threads("fertility_3357q.off", 4, 3);
 }
 
@@ -530,6 +542,7 @@ TEST(OptimizerDeterminism, ThreadsDoNotChangeTheResult)
 TEST(OptimizerDeterminism, ThreadsDoNotChangeLongRuns)
 {
   expect_same_result_with_threads("fertility_3357q.off", (std::numeric_limits<std::size_t>::max)(), 2);
+  expect_same_result_with_threads("botijo_miq_qex_1056q.obj", (std::numeric_limits<std::size_t>::max)(), 2);
   expect_same_result_with_threads("dragon_qex_23157q.obj", 12, 3);
 }
 

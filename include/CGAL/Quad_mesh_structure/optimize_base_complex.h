@@ -1444,23 +1444,6 @@ typename Fidelity_monitor<Point>::Bounds fidelity_bounds_of(const NamedParameter
   return b;
 }
 
-// Adds `rings` rings of faces around the vertices flagged in `flags` (by vertex index).
-template <class Mesh>
-void grow_vertex_flags(const Mesh& m, std::vector<char>& flags, std::size_t rings)
-{
-  flags.resize(m.num_vertices(), 0);
-  for(std::size_t k = 0; k < rings; ++k) {
-    std::vector<char> grown = flags;
-    for(auto f : m.faces()) {
-      bool touches = false;
-      for(auto v : vertices_around_face(m.halfedge(f), m)) touches = touches || flags[std::size_t(v)];
-      if(touches)
-        for(auto v : vertices_around_face(m.halfedge(f), m)) grown[std::size_t(v)] = 1;
-    }
-    flags.swap(grown);
-  }
-}
-
 // Collects the garbage of `m`; returns `flags` (by vertex index before) renumbered.
 template <class Mesh>
 std::vector<char> collect_garbage_keeping_flags(Mesh& m, std::vector<char> flags)
@@ -1676,12 +1659,7 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
       accepted.reset();
     };
     // A whole-mesh check (after changes made without accept(): the look-ahead).
-    auto within_bounds = [&](const Quad_mesh_fidelity& f) {
-      return !bounds.enabled ||
-             ((!bounds.no_new_folded_quads || f.folded_quads <= fidelity_reference.folded_quads()) &&
-              f.size_growth_max <= bounds.maximum_size_growth &&
-              f.hausdorff_relative <= bounds.maximum_hausdorff_distance);
-    };
+    auto within_bounds = [&](const Quad_mesh_fidelity& f) { return monitor.within(f); };
     auto applied = [&](const GP_operator<Mesh>& o, const Base_complex_optimization_candidate& c) {
       take_accepted();
       ++report.operations;
@@ -2023,10 +2001,7 @@ Base_complex_optimization_report optimize_single_start(CGAL::Surface_mesh<Point>
     report.input_fidelity = internal::size_figures(fine_reference, pm);
     report.output_fidelity = compute_quad_mesh_fidelity(fine_reference, refined, 1. / 400,
       choose_parameter(get_parameter(np, internal_np::number_of_threads), 1u) > 1);
-    if(bounds.enabled &&
-       ((bounds.no_new_folded_quads && report.output_fidelity.folded_quads > fine_reference.folded_quads()) ||
-        report.output_fidelity.size_growth_max > bounds.maximum_size_growth ||
-        report.output_fidelity.hausdorff_relative > bounds.maximum_hausdorff_distance)) {
+    if(!internal::Fidelity_monitor<Point>::within(bounds, fine_reference, report.output_fidelity)) {
       report.output = report.input;
       report.output_q_helices = report.input_q_helices;
       report.operations = 0;

@@ -35,6 +35,23 @@ inline const char* fidelity_bound_name(Fidelity_bound b)
 // per input sample point (with the closest point of the current mesh), updated where an
 // operator changed the mesh; towards the input, only the changed faces are measured (every
 // other face was within the bound before and did not move).
+// Adds `rings` rings of faces around the vertices flagged in `flags` (by vertex index).
+template <class Mesh>
+void grow_vertex_flags(const Mesh& m, std::vector<char>& flags, std::size_t rings)
+{
+  flags.resize(m.num_vertices(), 0);
+  for(std::size_t k = 0; k < rings; ++k) {
+    std::vector<char> grown = flags;
+    for(auto f : m.faces()) {
+      bool touches = false;
+      for(auto x : vertices_around_face(m.halfedge(f), m)) touches = touches || flags[std::size_t(x)];
+      if(touches)
+        for(auto x : vertices_around_face(m.halfedge(f), m)) grown[std::size_t(x)] = 1;
+    }
+    flags.swap(grown);
+  }
+}
+
 template <class Point>
 class Fidelity_monitor
 {
@@ -106,6 +123,15 @@ public:
   void remove(Mesh& m) { m.remove_property_map(uids(m)); }
 
   const Bounds& bounds() const { return bounds_; }
+
+  // Whether the whole-mesh figures `f` (against `reference`) are within `bounds`.
+  static bool within(const Bounds& bounds, const Fidelity_reference<Point>& reference, const Quad_mesh_fidelity& f)
+  {
+    return !bounds.enabled ||
+           ((!bounds.no_new_folded_quads || f.folded_quads <= reference.folded_quads()) &&
+            f.size_growth_max <= bounds.maximum_size_growth && f.hausdorff_relative <= bounds.maximum_hausdorff_distance);
+  }
+  bool within(const Quad_mesh_fidelity& f) const { return within(bounds_, reference_, f); }
 
   // The current mesh is `m` (after changes the checks did not see): every figure afresh.
   void restart(Mesh& m)
@@ -191,7 +217,7 @@ public:
     std::sort(stale.begin(), stale.end());
     for(Face_index f : new_faces) uid_after[f] = v.next_uid++;
     std::vector<char> around = region_after;
-    grow_flags(after, around, 2);
+    grow_vertex_flags(after, around, 2);
     std::vector<Triangle> local;
     std::vector<std::uint32_t> local_uid;
     for(Face_index f : after.faces()) {
@@ -239,22 +265,6 @@ private:
     out.emplace_back(d0, d1, d2);
     out.emplace_back(d0, d2, d3);
   }
-  template <class M>
-  static void grow_flags(const M& m, std::vector<char>& flags, std::size_t rings)
-  {
-    flags.resize(m.num_vertices(), 0);
-    for(std::size_t k = 0; k < rings; ++k) {
-      std::vector<char> grown = flags;
-      for(auto f : m.faces()) {
-        bool touches = false;
-        for(auto x : vertices_around_face(m.halfedge(f), m)) touches = touches || flags[std::size_t(x)];
-        if(touches)
-          for(auto x : vertices_around_face(m.halfedge(f), m)) grown[std::size_t(x)] = 1;
-      }
-      flags.swap(grown);
-    }
-  }
-
   const Fidelity_reference<Point>& reference_;
   Bounds bounds_;
   double limit_ = 0, spacing_ = 0;
