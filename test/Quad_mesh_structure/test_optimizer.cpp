@@ -813,8 +813,10 @@ TEST(OptimizerPointMap, UserPointMapIsReadAndWrittenOwnPointsKept)
   auto user = m.add_property_map<Vertex_index, K::Point_3>("v:user_point").first;
   std::vector<K::Point_3> own;
   for(auto v : m.vertices()) { user[v] = m.point(v) + t; own.push_back(m.point(v)); }
-  const Report a = QMS::optimize_base_complex(shifted);
-  const Report b = QMS::optimize_base_complex(m, CGAL::parameters::vertex_point_map(user));
+  // (The cube's repair is 1.7 % of the diagonal away: distance bound lifted, as for every cube.)
+  const Report a = QMS::optimize_base_complex(shifted, QMS::parameters::maximum_hausdorff_distance(1.0));
+  const Report b = QMS::optimize_base_complex(m, QMS::parameters::maximum_hausdorff_distance(1.0,
+                                                   CGAL::parameters::vertex_point_map(user)));
   ASSERT_GE(a.operations, 1u);
   EXPECT_EQ(a.operations, b.operations);
   EXPECT_EQ(a.output.base_complex.number_of_patches, b.output.base_complex.number_of_patches);
@@ -1146,7 +1148,8 @@ TEST(UniformRefinement, SubdividedShiftedCubeIsRepairedOnItsCoarseMesh)
   EXPECT_EQ(r.trajectory.front().faces, 384u);
   EXPECT_EQ(r.trajectory.back().patches, 6u);
   Mesh same = catmull_clark(cube, 1);
-  const Report off = QMS::optimize_base_complex(same, QMS::parameters::coarsen_uniform_refinements(false));
+  const Report off = QMS::optimize_base_complex(same, QMS::parameters::coarsen_uniform_refinements(false,
+                                                        QMS::parameters::maximum_hausdorff_distance(1.0)));
   EXPECT_EQ(off.refinement_levels, 0u);
   std::cout << "  subdivided shifted cube: " << before.patches << " patches -> " << r.output.base_complex.number_of_patches
             << " coarsened, " << off.output.base_complex.number_of_patches << " without\n";
