@@ -5,8 +5,9 @@
 The concept `BaseComplexOptimizationVisitor` defines what `CGAL::Quad_mesh_structure::optimize_base_complex()`
 tells a visitor passed with the named parameter `visitor`: every q-helix detection, every helix
 it tries to remove, every GP-operator it evaluates and rejects or applies, and its progress once
-per round. Every callback may throw to abort the optimization; the mesh is then restored
-exactly as it was before the call.
+per round; and it asks the visitor at every operator boundary whether to stop there. Every
+callback may throw to abort the optimization; the mesh is then restored exactly as it was
+before the call.
 
 A visitor is passed by value unless wrapped with `std::ref()`; the member functions are called
 on the object the optimizer holds.
@@ -39,4 +40,10 @@ public:
 
   /// Called at the end of every round that applied at least one operator.
   void on_progress(const CGAL::Quad_mesh_structure::Base_complex_optimization_progress& progress);
+
+  /// Called on the calling thread at every operator boundary (before each round and after
+  /// each applied GP-operator). Returning `true` ends the search there with the best state so
+  /// far, which is then finished as usual (refined back, smoothed, checked whole against the
+  /// fidelity bounds); the report's `stopped_by` is `visitor`.
+  bool stop_requested();
 };

@@ -65,6 +65,14 @@ struct Base_complex_optimization_visitor_base
   /// thread that smoothing runs while the next round detects its helices, so the call comes
   /// just before that round's `on_helices_detected()`.
   void on_progress(const Base_complex_optimization_progress&) {}
+  /// Called on the calling thread at every operator boundary (before each round and after
+  /// each GP-operator applied; a look-ahead path is replayed whole). Returning `true` ends the
+  /// run there with the best state so far, which is then finished as usual (refined back,
+  /// smoothed, checked whole against the fidelity bounds);
+  /// `Base_complex_optimization_report::stopped_by` says `visitor`. Once it returned `true`
+  /// it should keep doing so. With `parameters::number_of_starts()` it is polled while the
+  /// starts run on other threads.
+  bool stop_requested() { return false; }
 };
 
 } // namespace Quad_mesh_structure

@@ -18,8 +18,14 @@
 #include <CGAL/Quad_mesh_structure/internal/parallel_tasks.h>
 #include <CGAL/Quad_mesh_structure/internal/patch_count.h>
 #include <CGAL/Quad_mesh_structure/internal/uniform_refinement.h>
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
 #include <deque>
+#include <exception>
 #include <functional>
+#include <mutex>
+#include <thread>
 
 #include <CGAL/Real_timer.h>
 #include <CGAL/Surface_mesh.h>
@@ -35,6 +41,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <vector>
 
 namespace CGAL {
@@ -85,7 +92,8 @@ struct Base_complex_optimization_report
   Quad_mesh_fidelity input_fidelity;
   /// the bound figures of the returned mesh against the input
   Quad_mesh_fidelity output_fidelity;
-  /// why the search ended: `no_improving_operator`, `maximum_number_of_operations`, the
+  /// why the search ended: `no_improving_operator`, `maximum_number_of_operations`,
+  /// `time_limit`, `visitor` (its `stop_requested()`), the
   /// bound that refused most of the last round's improving candidates (`folded_quads`,
   /// `size_growth`, `hausdorff_distance`, `minimum_face_ratio`), or `final_check` (the whole
   /// result failed the bounds and the input was returned)
@@ -244,6 +252,9 @@ public:
     // Threads for the helix searches and the first evaluations of a round (the same result
     // with any number).
     std::size_t threads = 1;
+    // optimize_one_level()'s stop (time limit, visitor): apply_disjoint() asks it before each
+    // of its operators, so that a stop comes at the next operator boundary.
+    std::function<bool()> stop;
   };
 
   Base_complex_optimizer(const Settings& s, Visitor& v, Base_complex_optimization_report& r)
@@ -1151,7 +1162,7 @@ public:
     std::unique_ptr<Trial_executor> finder;
     std::vector<std::size_t> around; // what block_around() would flag, as a list
     for(std::size_t i : order) {
-      if(operations >= max_ops) break;
+      if(operations >= max_ops || (settings_.stop && settings_.stop())) break;
       if(!pool_[i].alive) continue; // lost an edge to an operator of this round
       Evaluated& c = pool_[i].e;
       if(m.number_of_faces() < settings_.minimum_faces + c.op.predicted_removed_faces) continue;
@@ -1521,6 +1532,8 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
   const std::size_t max_ops = choose_parameter(get_parameter(np, internal_np::maximum_number_of_operations),
                                                (std::numeric_limits<std::size_t>::max)());
   const bool allow_merges = choose_parameter(get_parameter(np, internal_np::allow_singularity_merges), false);
+  const double time_limit = choose_parameter(get_parameter(np, internal_np::time_limit),
+                                             std::numeric_limits<double>::infinity());
   Base_complex_optimization_visitor_base default_visitor;
   auto&& visitor = choose_parameter(CGAL::parameters::get_parameter_reference(np, CGAL::internal_np::visitor), default_visitor);
 
@@ -1591,6 +1604,15 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
     settings.minimum_faces = internal::minimum_faces_of(np, input_faces);
     settings.goal_directed = input_faces >= settings.goal_directed_from_faces;
     settings.threads = (std::max)(std::size_t(1), std::size_t(choose_parameter(get_parameter(np, internal_np::number_of_threads), 1u)));
+    // The stop at operator boundaries (below and in apply_disjoint()); once asked, it stays.
+    const char* stop_cause = nullptr;
+    settings.stop = [&]() {
+      if(!stop_cause) {
+        if(total.time() >= time_limit) stop_cause = "time_limit";
+        else if(visitor.stop_requested()) stop_cause = "visitor";
+      }
+      return stop_cause != nullptr;
+    };
 
     Optimizer optimizer(settings, visitor, report);
     std::set<std::vector<long> > visited; // states the look-ahead went through
@@ -1669,9 +1691,11 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
     };
     std::size_t last_round_floor = 0;
     bool stopped_by_operations = false;
+    const char* stopped_by = "maximum_number_of_operations";
     for(;;) {
       Q_helix_detection_result<Mesh> detection;
-      if(report.operations >= max_ops) {
+      const bool at_max_ops = report.operations >= max_ops;
+      if(at_max_ops || settings.stop()) {
         // Detection only, for the report.
         detection = detect_q_helices(pm);
         visitor.on_helices_detected(detection);
@@ -1679,7 +1703,8 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
           report.input_q_helices = detection.helices.size();
         report.output_q_helices = detection.helices.size();
         ++report.rounds;
-        report.reached_maximum_number_of_operations = !detection.helices.empty();
+        report.reached_maximum_number_of_operations = at_max_ops && !detection.helices.empty();
+        if(!at_max_ops) stopped_by = stop_cause;
         stopped_by_operations = true;
         break;
       }
@@ -1766,7 +1791,7 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
     // improving candidates most often, or nothing improving left.
     {
       std::size_t most = 0;
-      report.stopped_by = stopped_by_operations ? "maximum_number_of_operations" : "no_improving_operator";
+      report.stopped_by = stopped_by_operations ? stopped_by : "no_improving_operator";
       if(!stopped_by_operations) {
         std::array<std::size_t, 5> last = round_rejections;
         last[std::size_t(internal::Fidelity_bound::face_ratio)] = last_round_floor;
@@ -1870,6 +1895,29 @@ struct Refined_figures_visitor : Base_complex_optimization_visitor_base
     p.faces *= scale;
     inner->on_progress(p);
   }
+  bool stop_requested() { return inner->stop_requested(); }
+};
+
+// The user's visitor for the repetition of the winning start (several starts): with
+// `stop_forwarded` false its stop is not asked (it stopped the starts already; the repetition
+// ends where the winner did, by its number of operators).
+template <class Inner>
+struct Start_replay_visitor : Refined_figures_visitor<Inner>
+{
+  bool stop_forwarded = true;
+  bool stop_requested() { return stop_forwarded && this->inner->stop_requested(); }
+};
+
+// A start's visitor (several starts): it stops when the caller, who polls the user's visitor
+// and the clock, says so, and counts the operators applied, so that the repetition of the
+// winner on pm can stop after the same one.
+struct Start_stop_visitor : Base_complex_optimization_visitor_base
+{
+  const std::atomic<int>* stop = nullptr; // 0: go on; 1: time limit; 2: the user's visitor
+  std::size_t applied = 0;
+  template <class GPOperator>
+  void on_operator_applied(const GPOperator&, const Base_complex_optimization_candidate&) { ++applied; }
+  bool stop_requested() { return stop->load() != 0; }
 };
 
 } // namespace internal
@@ -1936,11 +1984,15 @@ Base_complex_optimization_report optimize_single_start(CGAL::Surface_mesh<Point>
     visitor.inner = &user_visitor;
     visitor.scale = scale;
     Base_complex_optimization_report report;
+    // The time limit counts from this call, the coarsening included.
+    const double remaining = (std::max)(0., choose_parameter(get_parameter(np, internal_np::time_limit),
+                                                              std::numeric_limits<double>::infinity()) - total.time());
     try {
       report = internal::optimize_one_level(work,
         parameters::edge_is_feature_map(work_feature,
           parameters::minimum_number_of_faces((min_faces + scale - 1) / scale,
-            np.vertex_is_constrained_map(work_constrained).visitor(std::ref(visitor)))));
+            parameters::time_limit(remaining,
+              np.vertex_is_constrained_map(work_constrained).visitor(std::ref(visitor))))));
     } catch(...) {
       remove_work_maps();
       throw;
@@ -2158,8 +2210,19 @@ Base_complex_optimization_report optimize_single_start(CGAL::Surface_mesh<Point>
 ///     \cgalParamType{unsigned int}
 ///     \cgalParamDefault{`1`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{time_limit}
+///     \cgalParamDescription{a soft limit in seconds on the search: the first operator boundary
+///       after it ends the run with the best state so far, which is then refined back, smoothed
+///       and checked whole as usual (`stopped_by` is `time_limit`). With several starts it stops
+///       the starts; the winner is then repeated on `pm` up to where it stopped, which takes
+///       about as long again}
+///     \cgalParamType{double}
+///     \cgalParamDefault{no limit}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{visitor}
-///     \cgalParamDescription{told of every detection, candidate and applied operator, and progress}
+///     \cgalParamDescription{told of every detection, candidate and applied operator, and
+///       progress; its `stop_requested()` ends the run at an operator boundary as `time_limit` does
+///       (`stopped_by` is `visitor`)}
 ///     \cgalParamType{a class derived from `Base_complex_optimization_visitor_base`}
 ///     \cgalParamDefault{`Base_complex_optimization_visitor_base`}
 ///   \cgalParamNEnd
@@ -2177,6 +2240,13 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
   const std::uint32_t seed = choose_parameter(get_parameter(np, CGAL::internal_np::random_seed), 0u);
   if(starts <= 1)
     return internal::optimize_single_start(pm, np);
+  CGAL::Real_timer total;
+  total.start();
+  const double time_limit = choose_parameter(get_parameter(np, internal_np::time_limit),
+                                             std::numeric_limits<double>::infinity());
+  Base_complex_optimization_visitor_base default_visitor;
+  auto&& user_visitor =
+    choose_parameter(CGAL::parameters::get_parameter_reference(np, CGAL::internal_np::visitor), default_visitor);
   internal::check_and_collect_garbage(pm);
   const std::size_t threads =
     (std::max)(1u, unsigned(choose_parameter(get_parameter(np, internal_np::number_of_threads), 1u)));
@@ -2191,16 +2261,22 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
   for(Vertex_index v : pm.vertices()) constrained[std::size_t(v)] = get(user_constrained, v) ? 1 : 0;
   auto start_seed = [seed](unsigned k) { return k == 0 ? seed : seed + std::uint32_t(k) * 0x9e3779b9u; };
   std::vector<Base_complex_optimization_report> reports(starts);
+  // The starts' stop: set by this thread, which polls the user's visitor and the clock while
+  // the starts run (the visitor is only ever called on the calling thread).
+  std::atomic<int> stop(0);
+  std::vector<internal::Start_stop_visitor> start_visitors(starts);
+  for(auto& v : start_visitors) v.stop = &stop;
+  auto run_starts = [&]() {
   internal::run_parallel_tasks(starts, threads, [&](std::size_t k, std::size_t) {
     Mesh copy = pm;
     std::vector<char> start_feature = feature, start_constrained = constrained; // (written back by the run)
     constexpr bool user_points =
       !CGAL::parameters::is_default_parameter<NamedParameters, CGAL::internal_np::vertex_point_t>::value;
-    Base_complex_optimization_visitor_base quiet;
     auto start_np = parameters::edge_is_feature_map(internal::Flag_map<Edge_index>{&start_feature},
                       parameters::number_of_starts(1u, parameters::number_of_threads(1u,
+                        parameters::time_limit(std::numeric_limits<double>::infinity(), // (the poll's)
                         np.vertex_is_constrained_map(internal::Flag_map<Vertex_index>{&start_constrained})
-                          .random_seed(start_seed(unsigned(k))).visitor(std::ref(quiet)))));
+                          .random_seed(start_seed(unsigned(k))).visitor(std::ref(start_visitors[k]))))));
     if constexpr(user_points) {
       auto user_vpm = get_parameter(np, CGAL::internal_np::vertex_point);
       for(Vertex_index v : copy.vertices()) copy.point(v) = get(user_vpm, v);
@@ -2209,6 +2285,51 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
       reports[k] = internal::optimize_single_start(copy, start_np);
     }
   });
+  };
+  constexpr bool stoppable =
+    !CGAL::parameters::is_default_parameter<NamedParameters, CGAL::internal_np::visitor_t>::value ||
+    !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::time_limit_t>::value;
+  if constexpr(stoppable) {
+    std::mutex mutex;
+    std::condition_variable finished;
+    bool done = false;
+    std::exception_ptr error;
+    std::thread worker;
+    try {
+      worker = std::thread([&]() {
+        try { run_starts(); } catch(...) { error = std::current_exception(); }
+        std::lock_guard<std::mutex> lock(mutex);
+        done = true;
+        finished.notify_all();
+      });
+    } catch(const std::system_error&) { // no thread: the starts run here, asked only by the clock
+      stop = total.time() >= time_limit ? 1 : user_visitor.stop_requested() ? 2 : 0;
+      run_starts();
+      done = true;
+    }
+    std::exception_ptr poll_error;
+    std::unique_lock<std::mutex> lock(mutex);
+    while(!done) {
+      if(stop.load() == 0) {
+        lock.unlock();
+        try {
+          if(total.time() >= time_limit) stop = 1;
+          else if(user_visitor.stop_requested()) stop = 2;
+        } catch(...) { // the visitor aborts: the starts stop, then its exception propagates
+          poll_error = std::current_exception();
+          stop = 2;
+        }
+        lock.lock();
+      }
+      finished.wait_for(lock, std::chrono::milliseconds(10), [&]() { return done; });
+    }
+    lock.unlock();
+    if(worker.joinable()) worker.join();
+    if(poll_error) std::rethrow_exception(poll_error);
+    if(error) std::rethrow_exception(error);
+  } else {
+    run_starts();
+  }
   std::size_t best = 0;
   for(std::size_t k = 1; k < starts; ++k) {
     const auto& a = reports[k].output;
@@ -2221,8 +2342,30 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
       best = k;
     }
   }
-  Base_complex_optimization_report r =
-    internal::optimize_single_start(pm, np.random_seed(start_seed(unsigned(best))));
+  // The winner again on pm, with the user's maps and visitor, and without the time limit
+  // (it repeats work done). Once a stop was asked, the winner is repeated up to its last
+  // operator (the run is deterministic up to there) and not stopped again; the report then
+  // says what the winner's did.
+  const bool asked = stop.load() != 0;
+  internal::Start_replay_visitor<std::remove_reference_t<decltype(user_visitor)> > replay;
+  replay.inner = &user_visitor;
+  replay.stop_forwarded = !asked;
+  const std::size_t max_ops = choose_parameter(get_parameter(np, internal_np::maximum_number_of_operations),
+                                               (std::numeric_limits<std::size_t>::max)());
+  Base_complex_optimization_report r = internal::optimize_single_start(pm,
+    parameters::maximum_number_of_operations(asked ? (std::min)(max_ops, start_visitors[best].applied) : max_ops,
+      parameters::time_limit(std::numeric_limits<double>::infinity(),
+        np.random_seed(start_seed(unsigned(best))).visitor(std::ref(replay)))));
+  if(asked) {
+    const Base_complex_optimization_report& w = reports[best];
+    r.stopped_by = w.stopped_by == "visitor" && stop.load() == 1 ? "time_limit" : w.stopped_by;
+    r.reached_maximum_number_of_operations = w.reached_maximum_number_of_operations;
+    r.rounds = w.rounds;
+    r.candidates_evaluated = w.candidates_evaluated;
+    r.helices_without_operator = w.helices_without_operator;
+    r.rejections = w.rejections;
+    r.rejected_lookahead_paths = w.rejected_lookahead_paths;
+  }
   r.starts = starts;
   r.seed = start_seed(unsigned(best));
   return r;

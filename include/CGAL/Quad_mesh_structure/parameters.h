@@ -30,6 +30,7 @@ enum maximum_size_growth_t { maximum_size_growth };
 enum maximum_hausdorff_distance_t { maximum_hausdorff_distance };
 enum minimum_face_ratio_t { minimum_face_ratio };
 enum number_of_starts_t { number_of_starts };
+enum time_limit_t { time_limit };
 } // namespace internal_np
 
 /// \ingroup PkgQuadMeshStructureNamedParameters
@@ -129,6 +130,12 @@ CGAL_QMS_NAMED_PARAMETER(minimum_face_ratio_t, minimum_face_ratio)
 /// `random_seed`); the best result within the bounds is returned. The result does not depend
 /// on the number of threads. Default: `1`.
 CGAL_QMS_NAMED_PARAMETER(number_of_starts_t, number_of_starts)
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// `double`: a soft limit, in seconds since the call, on the optimizer's search: the first
+/// operator boundary after it ends the run with the best state so far, finished as usual
+/// (refined back, smoothed, checked whole), and `Base_complex_optimization_report::stopped_by`
+/// says `time_limit`. The finishing steps run after it. Default: no limit.
+CGAL_QMS_NAMED_PARAMETER(time_limit_t, time_limit)
 
 #undef CGAL_QMS_NAMED_PARAMETER
 
