@@ -3,8 +3,14 @@
 //   quad_mesh_structure stats MESH [--json FILE|-] [--feature-angle DEG] [--repair]
 //   quad_mesh_structure base-complex MESH OUT [--patches OUT.ply] [--feature-angle DEG] [--repair]
 //   quad_mesh_structure optimize IN OUT [--json FILE|-] [--feature-angle DEG] [--allow-singularity-merges]
-//                                [--smoothing-iterations N] [--seed N] [--max-operations N] [--no-coarsening] [--quiet]
+//                                [--smoothing-iterations N] [--seed N] [--max-operations N] [--no-coarsening]
+//                                [--time-limit SECONDS] [--quiet]
 //   quad_mesh_structure demo [--output-dir DIR]
+//
+// Every file is written through Atomic_file_writer (a complete file or the old one, never a
+// partial one). SIGINT / SIGTERM during optimize stop the search at its next operator
+// boundary and write the best state (exit 130 / 143); a second one ends the process at once.
+#include "atomic_file_writer.h"
 #include "json_writer.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -24,7 +30,10 @@
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include <cctype>
 #include <cmath>
+#include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <cstdlib>
 #include <functional>
@@ -37,10 +46,13 @@
 #include <thread>
 #include <vector>
 
+#include <unistd.h>
+
 namespace QMS = CGAL::Quad_mesh_structure;
 typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 using qms_tools::Json;
+using qms_tools::Write_error;
 
 namespace {
 
@@ -53,7 +65,7 @@ const char* usage_text =
   "  quad_mesh_structure base-complex MESH OUT [--patches OUT.ply] [--feature-angle DEG] [--repair]\n"
   "  quad_mesh_structure optimize IN OUT [--json FILE|-] [--feature-angle DEG] [--allow-singularity-merges]\n"
   "                     [--smoothing-iterations N] [--seed N] [--max-operations N] [--face-loss-weight W]\n"
-  "                     [--min-faces N] [--threads N] [--no-coarsening] [--quiet]\n"
+  "                     [--min-faces N] [--threads N] [--no-coarsening] [--time-limit SECONDS] [--quiet]\n"
   "  quad_mesh_structure demo [--output-dir DIR]\n"
   "MESH: an all-quad OFF, OBJ or PLY file. --repair orients flipped faces and drops isolated\n"
   "vertices instead of rejecting the file. --feature-angle marks edges whose dihedral angle\n"
@@ -63,7 +75,87 @@ const char* usage_text =
   "--threads: threads of optimize (default: the cores of this machine); the result is the same\n"
   "with any number. A uniform refinement (each quad of a coarser mesh split into four, as by\n"
   "Catmull-Clark subdivision) is optimized on the coarsest mesh it refines and refined back;\n"
-  "--no-coarsening optimizes it as it is.\n";
+  "--no-coarsening optimizes it as it is.\n"
+  "--time-limit stops the search after SECONDS and writes the best state so far (exit 0);\n"
+  "SIGINT or SIGTERM (Ctrl-C) does the same once (exit 130 / 143, stopped_by \"interrupted\"),\n"
+  "a second one ends at once without writing. Files are written to a temporary file in the\n"
+  "target's directory and renamed over the target when complete, so OUT may be IN; on a\n"
+  "write failure the target is left as it was and the exit code is 74.\n";
+
+// The first SIGINT / SIGTERM of optimize: the visitor asks the optimizer to stop. Only this
+// flag is touched in the handler (async-signal-safe).
+volatile std::sig_atomic_t interrupted_by = 0;
+
+extern "C" void on_stop_signal(int sig)
+{
+  if(interrupted_by != 0) { // the second: no more writing, and no temporary file left behind
+    qms_tools::remove_temporary_file_in_progress();
+    ::_exit(128 + sig);
+  }
+  interrupted_by = sig;
+}
+
+// Every command but optimize: a signal ends the process as by default, without leaving the
+// temporary file of a write in progress.
+extern "C" void on_exit_signal(int sig)
+{
+  qms_tools::remove_temporary_file_in_progress();
+  ::_exit(128 + sig);
+}
+
+void install_signal_handlers(void (*handler)(int))
+{
+  struct sigaction sa;
+  std::memset(&sa, 0, sizeof sa);
+  sa.sa_handler = handler;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+// The lower-case extension of `file`, without the dot.
+std::string extension_of(const std::string& file)
+{
+  const std::string::size_type dot = file.rfind('.'), slash = file.rfind('/');
+  if(dot == std::string::npos || (slash != std::string::npos && dot < slash)) return std::string();
+  std::string e = file.substr(dot + 1);
+  for(char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+// The output formats (by extension) of meshes and layouts: those CGAL writes polygons to.
+void check_mesh_format(const std::string& file)
+{
+  const std::string e = extension_of(file);
+  if(e != "off" && e != "obj" && e != "ply")
+    throw Write_error(file, "unknown format (the extension must be .off, .obj or .ply)");
+}
+
+// Writes a mesh (or polygon soup) by extension, as CGAL::IO::write_polygon_mesh() and
+// write_polygon_soup() would (binary PLY), but to the writer's stream.
+template <class WriteOff, class WriteObj, class WritePly>
+void write_by_extension(const std::string& file, const WriteOff& off, const WriteObj& obj, const WritePly& ply)
+{
+  check_mesh_format(file);
+  const std::string e = extension_of(file);
+  qms_tools::write_file_atomically(file, [&](std::ostream& os) {
+    if(e == "ply") {
+      CGAL::IO::set_mode(os, CGAL::IO::BINARY);
+      return bool(ply(os));
+    }
+    CGAL::IO::set_mode(os, CGAL::IO::ASCII);
+    return bool(e == "off" ? off(os) : obj(os));
+  });
+}
+
+void write_mesh_file(const std::string& file, const Mesh& m)
+{
+  const auto np = CGAL::parameters::stream_precision(17);
+  write_by_extension(file, [&](std::ostream& os) { return CGAL::IO::write_OFF(os, m, np); },
+                     [&](std::ostream& os) { return CGAL::IO::write_OBJ(os, m, np); },
+                     [&](std::ostream& os) { return CGAL::IO::write_PLY(os, m, np); });
+}
 
 // Command-line arguments: positionals and --options with or without a value.
 struct Args
@@ -187,10 +279,11 @@ void print_stats(std::ostream& os, const std::string& name, const QMS::Quad_mesh
 void write_json(const Json& j, const std::string& target)
 {
   if(target == "-") { j.write(std::cout); std::cout << "\n"; return; }
-  std::ofstream os(target);
-  if(!os) throw Input_error("cannot write '" + target + "'");
-  j.write(os);
-  os << "\n";
+  qms_tools::write_file_atomically(target, [&](std::ostream& os) {
+    j.write(os);
+    os << "\n";
+    return bool(os);
+  });
 }
 
 int cmd_stats(int argc, char** argv)
@@ -208,10 +301,11 @@ int cmd_stats(int argc, char** argv)
   if(!json_to_stdout)
     print_stats(std::cout, a.positional[0], s, with_features, nh);
   if(a.has("--helices")) {
-    std::ofstream os(a.get("--helices"));
-    if(!os) throw Input_error("cannot write '" + a.get("--helices") + "'");
-    os.precision(17);
-    QMS::write_q_helices_polylines(os, m, helices.helices);
+    qms_tools::write_file_atomically(a.get("--helices"), [&](std::ostream& os) {
+      os.precision(17);
+      QMS::write_q_helices_polylines(os, m, helices.helices);
+      return bool(os);
+    });
     if(!json_to_stdout) {
       std::cout << "  q-helices (pitch, turn length, length, winding number):\n";
       for(const auto& h : helices.helices)
@@ -273,17 +367,21 @@ Layout_files write_base_complex(Mesh& m, Mesh::Property_map<Mesh::Edge_index, bo
   std::vector<std::vector<std::size_t> > polygons;
   r.layout = QMS::extract_base_complex_polygons(m, cut, pid, m.points(), points, polygons);
   m.remove_property_map(cut);
-  if(!out.empty() && !CGAL::IO::write_polygon_soup(out, points, polygons, CGAL::parameters::stream_precision(17)))
-    throw Input_error("cannot write '" + out + "'");
+  if(!out.empty()) {
+    const auto np = CGAL::parameters::stream_precision(17);
+    write_by_extension(out, [&](std::ostream& os) { return CGAL::IO::write_OFF(os, points, polygons, np); },
+                       [&](std::ostream& os) { return CGAL::IO::write_OBJ(os, points, polygons, np); },
+                       [&](std::ostream& os) { return CGAL::IO::write_PLY(os, points, polygons, np); });
+  }
   if(!patches_ply.empty()) {
     auto color = m.add_property_map<Mesh::Face_index, CGAL::IO::Color>("f:color").first;
     for(auto f : m.faces()) color[f] = patch_color(pid[f]);
     // Keep the PLY to what viewers read: positions and face colours.
     m.remove_property_map(sep);
     m.remove_property_map(pid);
-    std::ofstream os(patches_ply, std::ios::binary);
-    if(!os || !CGAL::IO::write_PLY(os, m, CGAL::parameters::stream_precision(17)))
-      throw Input_error("cannot write '" + patches_ply + "'");
+    qms_tools::write_file_atomically(patches_ply, [&](std::ostream& os) { // (ASCII PLY, as ever)
+      return CGAL::IO::write_PLY(os, m, CGAL::parameters::stream_precision(17));
+    });
     m.remove_property_map(color);
   } else {
     m.remove_property_map(sep);
@@ -296,6 +394,7 @@ int cmd_base_complex(int argc, char** argv)
 {
   const Args a = parse(argc, argv, 2, {"--repair"}, {"--patches", "--feature-angle"});
   if(a.positional.size() != 2) throw Usage_error("base-complex takes MESH and OUT");
+  check_mesh_format(a.positional[1]);
   Mesh m;
   read_mesh(a.positional[0], m, a.has("--repair"));
   auto efm = feature_map(m, a);
@@ -332,6 +431,8 @@ struct Progress_visitor : QMS::Base_complex_optimization_visitor_base
     std::cerr << "optimize: round in progress, " << searched << " helix searches (" << detected
               << " helices detected), " << last << " s\n";
   }
+  // The first SIGINT / SIGTERM (on_stop_signal()).
+  bool stop_requested() { return interrupted_by != 0; }
   void on_progress(const QMS::Base_complex_optimization_progress& p)
   {
     if(quiet || p.seconds - last < 0.5) return;
@@ -374,6 +475,9 @@ Optimize_result optimize_mesh(Mesh& m, Mesh::Property_map<Mesh::Edge_index, bool
   const unsigned threads = a.has("--threads") ? unsigned(parse_count(a.get("--threads"), "--threads"))
                                               : (std::max)(1u, std::thread::hardware_concurrency());
   if(threads == 0) throw Usage_error("--threads takes a positive number");
+  const double time_limit = a.has("--time-limit") ? parse_double(a.get("--time-limit"), "--time-limit")
+                                                  : std::numeric_limits<double>::infinity();
+  if(!(time_limit >= 0)) throw Usage_error("--time-limit takes a number of seconds >= 0");
   Optimize_result r;
   r.report = QMS::optimize_base_complex(m,
     QMS::parameters::edge_is_feature_map(efm,
@@ -389,7 +493,10 @@ Optimize_result optimize_mesh(Mesh& m, Mesh::Property_map<Mesh::Edge_index, bool
     QMS::parameters::maximum_size_growth(max_growth,
     QMS::parameters::maximum_hausdorff_distance(max_hausdorff,
     QMS::parameters::number_of_starts(starts,
-    CGAL::parameters::random_seed(seed).visitor(std::ref(visitor))))))))))))))));
+    QMS::parameters::time_limit(time_limit,
+    CGAL::parameters::random_seed(seed).visitor(std::ref(visitor)))))))))))))))));
+  // The library says `visitor` when ours asked it to stop: here that is a signal.
+  if(r.report.stopped_by == "visitor") r.report.stopped_by = "interrupted";
   r.hausdorff_relative = r.report.output_fidelity.hausdorff_relative;
   r.jacobian = QMS::scaled_jacobian_statistics(m);
   return r;
@@ -456,22 +563,29 @@ int cmd_optimize(int argc, char** argv)
   const Args a = parse(argc, argv, 2, {"--repair", "--allow-singularity-merges", "--quiet", "--no-coarsening", "--unbounded"},
                        {"--json", "--feature-angle", "--smoothing-iterations", "--seed", "--max-operations",
                         "--face-loss-weight", "--min-faces", "--threads", "--max-size-growth", "--max-hausdorff",
-                        "--min-face-ratio", "--starts"});
+                        "--min-face-ratio", "--starts", "--time-limit"});
   if(a.positional.size() != 2) throw Usage_error("optimize takes IN and OUT");
+  // The outputs' directories before a long run, not after it.
+  check_mesh_format(a.positional[1]);
+  qms_tools::check_target_directory(a.positional[1]);
+  if(a.has("--json") && a.get("--json") != "-") qms_tools::check_target_directory(a.get("--json"));
+  install_signal_handlers(on_stop_signal);
   Mesh m;
   read_mesh(a.positional[0], m, a.has("--repair"));
   auto efm = feature_map(m, a);
   const Optimize_result r = optimize_mesh(m, efm, a);
   m.remove_property_map(efm);
-  if(!CGAL::IO::write_polygon_mesh(a.positional[1], m, CGAL::parameters::stream_precision(17)))
-    throw Input_error("cannot write '" + a.positional[1] + "'");
+  if(interrupted_by != 0)
+    std::cerr << "optimize: " << (interrupted_by == SIGINT ? "SIGINT" : "SIGTERM")
+              << ", writing the best state so far (another signal ends at once, without writing)\n";
+  write_mesh_file(a.positional[1], m);
   if(a.get("--json") != "-") {
     std::cout << a.positional[0] << " -> " << a.positional[1] << "\n";
     print_optimize(std::cout, r);
   }
   if(a.has("--json"))
     write_json(optimize_json(r, a.has("--feature-angle")), a.get("--json"));
-  return 0;
+  return interrupted_by != 0 ? 128 + int(interrupted_by) : 0;
 }
 
 int cmd_demo(int argc, char** argv)
@@ -489,8 +603,7 @@ int cmd_demo(int argc, char** argv)
   const auto s = QMS::compute_quad_mesh_statistics(m);
   std::cout << "demo: 8x8-per-side cube, side band glued with a shift of 1 (Figure 1(b))\n";
   print_stats(std::cout, "generated mesh", s, false);
-  if(!CGAL::IO::write_polygon_mesh(prefix + ".off", m, CGAL::parameters::stream_precision(17)))
-    throw Input_error("cannot write '" + prefix + ".off'");
+  write_mesh_file(prefix + ".off", m);
   auto efm = m.add_property_map<Mesh::Edge_index, bool>("e:is_feature", false).first;
   write_base_complex(m, efm, prefix + "_base_complex.off", prefix + "_patches.ply");
   std::cout << "wrote " << prefix << ".off, " << prefix << "_base_complex.off, " << prefix << "_patches.ply\n\n";
@@ -504,8 +617,7 @@ int cmd_demo(int argc, char** argv)
   const Optimize_result r = optimize_mesh(m, efm, quiet);
   print_optimize(std::cout, r);
   const std::string out = dir + "/demo_cube_shift1_optimized";
-  if(!CGAL::IO::write_polygon_mesh(out + ".off", m, CGAL::parameters::stream_precision(17)))
-    throw Input_error("cannot write '" + out + ".off'");
+  write_mesh_file(out + ".off", m);
   write_base_complex(m, efm, out + "_base_complex.off", out + "_patches.ply");
   std::cout << "wrote " << out << ".off, " << out << "_base_complex.off, " << out << "_patches.ply\n";
   return 0;
@@ -516,6 +628,7 @@ int cmd_demo(int argc, char** argv)
 int main(int argc, char** argv)
 {
   try {
+    install_signal_handlers(on_exit_signal); // (optimize installs its own)
     if(argc < 2) throw Usage_error("missing command");
     const std::string cmd = argv[1];
     if(cmd == "stats") return cmd_stats(argc, argv);
@@ -533,6 +646,10 @@ int main(int argc, char** argv)
   } catch(const Input_error& e) {
     std::cerr << "quad_mesh_structure: " << e.what() << "\n";
     return 2;
+  } catch(const Write_error& e) { // (the last line on stderr names the file and the reason)
+    std::cout.flush();
+    std::cerr << "quad_mesh_structure: " << e.what() << "\n";
+    return 74; // EX_IOERR
   } catch(const std::exception& e) {
     std::cerr << "quad_mesh_structure: internal error: " << e.what() << "\n";
     return 70;
