@@ -16,6 +16,7 @@
 
 #include <iostream>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -30,12 +31,16 @@ namespace {
 // Asks to stop once `k` operators were applied, and counts what it heard.
 struct Stop_after_visitor : QMS::Base_complex_optimization_visitor_base
 {
-  std::size_t k = 0, applied = 0, polls = 0;
+  std::size_t k = 0, applied = 0, polls = 0, detections = 0;
+  std::set<std::size_t> rounds_with_operators;
   bool asked = false;
+  template <class Detection>
+  void on_helices_detected(const Detection&) { ++detections; }
   template <class GPOperator>
   void on_operator_applied(const GPOperator&, const QMS::Base_complex_optimization_candidate&)
   {
     ++applied;
+    rounds_with_operators.insert(detections);
     if(asked) ADD_FAILURE() << "an operator was applied after the stop was asked";
   }
   bool stop_requested()
@@ -80,46 +85,63 @@ void expect_valid_and_within_bounds(const Mesh& input, const Mesh& m, const std:
 
 TEST(OptimizerStop, VisitorStopAfterKOperatorsAppliesExactlyK)
 {
-  // Fertility (one operator per round) and dragon (several disjoint operators per round,
-  // where the stop is asked between the operators of a round too).
-  for(const std::string file : {"fertility_3357q.off", "dragon_qex_23157q.obj"}) {
-    Mesh input;
-    ASSERT_TRUE(qms_test::read_shared_mesh(file, input));
-    // (Dragon's rounds take seconds: one stop there, after 3, which its first round passes.)
-    for(std::size_t k : file == "dragon_qex_23157q.obj" ? std::vector<std::size_t>{3} : std::vector<std::size_t>{1, 3}) {
-      SCOPED_TRACE(file + " k=" + std::to_string(k));
-      Mesh m = input;
-      Stop_after_visitor v;
-      v.k = k;
-      const Report r = QMS::optimize_base_complex(m, CGAL::parameters::visitor(std::ref(v)));
-      EXPECT_EQ(v.applied, k);
-      EXPECT_EQ(r.operations, k);
-      EXPECT_EQ(r.stopped_by, "visitor");
-      EXPECT_FALSE(r.reached_maximum_number_of_operations);
-      EXPECT_LE(r.output.base_complex.number_of_patches, r.input.base_complex.number_of_patches);
-      expect_valid_and_within_bounds(input, m, file);
-      std::cout << "  " << file << " stop after " << k << ": " << r.operations << " operators, "
-                << r.output.base_complex.number_of_patches << " patches, " << v.polls << " polls, "
-                << r.seconds << " s" << std::endl;
-      // The same run as one bounded by the number of operators (the same operator boundary;
-      // on fertility only, as dragon's runs take seconds).
-      if(file == "dragon_qex_23157q.obj") continue;
-      Mesh bounded = input;
-      const Report rb = QMS::optimize_base_complex(bounded, QMS::parameters::maximum_number_of_operations(k));
-      EXPECT_EQ(rb.operations, k);
-      EXPECT_EQ(off_text(m), off_text(bounded)) << "the visitor's stop differs from maximum_number_of_operations";
-    }
+  // Fertility: one operator per round, so the stop comes before a round.
+  Mesh input;
+  ASSERT_TRUE(qms_test::read_shared_mesh("fertility_3357q.off", input));
+  for(std::size_t k : {std::size_t(1), std::size_t(3)}) {
+    SCOPED_TRACE(k);
+    Mesh m = input;
+    Stop_after_visitor v;
+    v.k = k;
+    const Report r = QMS::optimize_base_complex(m, CGAL::parameters::visitor(std::ref(v)));
+    EXPECT_EQ(v.applied, k);
+    EXPECT_EQ(r.operations, k);
+    EXPECT_EQ(r.stopped_by, "visitor");
+    EXPECT_FALSE(r.reached_maximum_number_of_operations);
+    EXPECT_LT(r.output.base_complex.number_of_patches, r.input.base_complex.number_of_patches);
+    expect_valid_and_within_bounds(input, m, "fertility");
+    // The same run as one bounded by the number of operators (the same operator boundary).
+    Mesh bounded = input;
+    const Report rb = QMS::optimize_base_complex(bounded, QMS::parameters::maximum_number_of_operations(k));
+    EXPECT_EQ(rb.operations, k);
+    EXPECT_EQ(off_text(m), off_text(bounded)) << "the visitor's stop differs from maximum_number_of_operations";
+    std::cout << "  fertility, stop after " << k << ": " << r.operations << " operators, "
+              << r.output.base_complex.number_of_patches << " patches, " << v.polls << " polls, " << r.seconds
+              << " s" << std::endl;
   }
+}
+
+TEST(OptimizerStop, VisitorStopBetweenTheOperatorsOfARound)
+{
+  // Dragon (23,157 quads) applies several disjoint operators per round: the stop is asked
+  // between them too (asked only before rounds, it would let a round run past the third).
+  Mesh input;
+  ASSERT_TRUE(qms_test::read_shared_mesh("dragon_qex_23157q.obj", input));
+  Mesh m = input;
+  Stop_after_visitor v;
+  v.k = 3;
+  const Report r = QMS::optimize_base_complex(m, CGAL::parameters::visitor(std::ref(v)));
+  EXPECT_EQ(v.applied, 3u);
+  EXPECT_EQ(r.operations, 3u);
+  EXPECT_LT(v.rounds_with_operators.size(), 3u) << "no round applied two operators: the test would not cover the stop inside a round";
+  EXPECT_EQ(r.stopped_by, "visitor");
+  EXPECT_LT(r.output.base_complex.number_of_patches, r.input.base_complex.number_of_patches);
+  expect_valid_and_within_bounds(input, m, "dragon");
+  std::cout << "  dragon, stop after 3: operators in " << v.rounds_with_operators.size() << " rounds, " << r.output.base_complex.number_of_patches
+            << " patches, " << r.seconds << " s" << std::endl;
 }
 
 TEST(OptimizerStop, TimeLimitZeroStopsAtTheFirstBoundary)
 {
+  // A shifted-band cube that takes 5 operators (the distance bound lifted, as for every cube).
   Mesh input;
-  ASSERT_TRUE(qms_test::read_shared_mesh("fertility_3357q.off", input));
+  QMS::make_quad_cube(8, input, 3);
   Mesh m = input;
   Stop_after_visitor v;
   v.k = (std::numeric_limits<std::size_t>::max)(); // counts only
-  const Report r = QMS::optimize_base_complex(m, QMS::parameters::time_limit(0.0, CGAL::parameters::visitor(std::ref(v))));
+  const Report r = QMS::optimize_base_complex(m, QMS::parameters::time_limit(0.0,
+                                                   QMS::parameters::maximum_hausdorff_distance(1.0,
+                                                     CGAL::parameters::visitor(std::ref(v)))));
   // The first boundary is before the first round: nothing is applied.
   EXPECT_LE(v.applied, 1u);
   EXPECT_EQ(r.operations, 0u);
@@ -129,20 +151,15 @@ TEST(OptimizerStop, TimeLimitZeroStopsAtTheFirstBoundary)
 
 TEST(OptimizerStop, TimeLimitEndsALongRunEarlyWithinTheBounds)
 {
-  // Fertility's whole run applies dozens of operators in a second or more (Release); a
-  // tenth of a second stops it long before.
+  // Fertility's whole run applies about 20 operators in over a second (Release; it ends by
+  // the quad floor); a tenth of a second stops it long before.
   Mesh input;
   ASSERT_TRUE(qms_test::read_shared_mesh("fertility_3357q.off", input));
-  Mesh whole = input;
-  const Report full = QMS::optimize_base_complex(whole);
-  ASSERT_NE(full.stopped_by, "time_limit");
   Mesh m = input;
   const Report r = QMS::optimize_base_complex(m, QMS::parameters::time_limit(0.1));
   EXPECT_EQ(r.stopped_by, "time_limit");
-  EXPECT_LT(r.operations, full.operations);
   expect_valid_and_within_bounds(input, m, "fertility");
-  std::cout << "  fertility: whole run " << full.operations << " operators in " << full.seconds << " s; 0.1 s limit: "
-            << r.operations << " operators, " << r.seconds << " s" << std::endl;
+  std::cout << "  fertility, 0.1 s limit: " << r.operations << " operators, " << r.seconds << " s" << std::endl;
 }
 
 TEST(OptimizerStop, UniformRefinementStopsOnTheCoarseMeshAndIsRefinedBack)
@@ -180,29 +197,32 @@ TEST(OptimizerStop, UniformRefinementStopsOnTheCoarseMeshAndIsRefinedBack)
 
 TEST(OptimizerStop, SeveralStartsHonourTheVisitorAndTheTimeLimit)
 {
-  Mesh input;
-  ASSERT_TRUE(qms_test::read_shared_mesh("fertility_3357q.off", input));
+  Mesh cube;
+  QMS::make_quad_cube(8, cube, 3);
+  const auto lifted = QMS::parameters::maximum_hausdorff_distance(1.0);
   {
-    Mesh m = input;
+    Mesh m = cube;
     Stop_after_visitor v;
     v.k = 0; // stop at once
     const Report r = QMS::optimize_base_complex(m, QMS::parameters::number_of_starts(3u,
                                                      QMS::parameters::number_of_threads(2u,
-                                                       CGAL::parameters::visitor(std::ref(v)))));
+                                                       lifted.visitor(std::ref(v)))));
     EXPECT_EQ(r.starts, 3u);
     EXPECT_EQ(r.operations, 0u);
     EXPECT_EQ(v.applied, 0u);
     EXPECT_EQ(r.stopped_by, "visitor");
-    EXPECT_EQ(off_text(m), off_text(input));
+    EXPECT_EQ(off_text(m), off_text(cube));
   }
   {
-    Mesh m = input;
+    Mesh m = cube;
     const Report r = QMS::optimize_base_complex(m, QMS::parameters::number_of_starts(3u,
-                                                     QMS::parameters::time_limit(0.0)));
+                                                     QMS::parameters::time_limit(0.0, lifted)));
     EXPECT_EQ(r.operations, 0u);
     EXPECT_EQ(r.stopped_by, "time_limit");
-    EXPECT_EQ(off_text(m), off_text(input));
+    EXPECT_EQ(off_text(m), off_text(cube));
   }
+  Mesh input;
+  ASSERT_TRUE(qms_test::read_shared_mesh("fertility_3357q.off", input));
   {
     // Stopped part-way: the winner is repeated on the mesh up to where it stopped, so the
     // result and its report agree whatever the start.

@@ -1829,6 +1829,10 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
           report.output_fidelity = compute_quad_mesh_fidelity(fidelity_reference, pm, 1. / 400, settings.threads > 1);
         }
       }
+    } else if(report.operations == 0) {
+      // pm is the input: distance 0 (measured, the branch and bound would split every
+      // triangle down to its tolerance, seconds on a small mesh stopped at once).
+      report.output_fidelity = internal::size_figures(fidelity_reference, pm);
     } else {
       report.output_fidelity = compute_quad_mesh_fidelity(fidelity_reference, pm, 1. / 400, settings.threads > 1);
     }
@@ -2290,6 +2294,12 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
     !CGAL::parameters::is_default_parameter<NamedParameters, CGAL::internal_np::visitor_t>::value ||
     !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::time_limit_t>::value;
   if constexpr(stoppable) {
+    auto poll = [&]() {
+      if(stop.load() != 0) return;
+      if(total.time() >= time_limit) stop = 1;
+      else if(user_visitor.stop_requested()) stop = 2;
+    };
+    poll(); // once before the starts: a limit of 0 or a stop asked already holds from their first boundary
     std::mutex mutex;
     std::condition_variable finished;
     bool done = false;
@@ -2302,8 +2312,7 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
         done = true;
         finished.notify_all();
       });
-    } catch(const std::system_error&) { // no thread: the starts run here, asked only by the clock
-      stop = total.time() >= time_limit ? 1 : user_visitor.stop_requested() ? 2 : 0;
+    } catch(const std::system_error&) { // no thread: the starts run here, asked only before
       run_starts();
       done = true;
     }
@@ -2313,8 +2322,7 @@ Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>
       if(stop.load() == 0) {
         lock.unlock();
         try {
-          if(total.time() >= time_limit) stop = 1;
-          else if(user_visitor.stop_requested()) stop = 2;
+          poll();
         } catch(...) { // the visitor aborts: the starts stop, then its exception propagates
           poll_error = std::current_exception();
           stop = 2;
