@@ -240,18 +240,22 @@ private:
 
 namespace internal {
 
-// The distance from the triangles `from` to the surface `to` (an AABB tree of triangles):
-// the largest over barycentric grid points about `spacing` apart on each triangle.
+// A closest point on the surface of a `Distance_tree` and the triangle it lies on.
+typedef Distance_tree::Point_and_primitive_id Distance_hint;
+
 // The largest distance from points of triangle `t` to the surface in `to`, by branch and
-// bound on the distance being 1-Lipschitz: a piece of the triangle whose centroid c is at
-// distance d and whose corners are at most R from c holds no point farther than d + R, so it is
-// dropped when d + R <= `known` (a distance already reached, or a bound one only wants to know
-// is kept), and split into four otherwise, down to pieces with R <= `tolerance`. Returns the
-// largest centroid distance found (at least `known` if nothing exceeds it, then `known`), so
-// the true largest distance is at most the result + `tolerance`. Stops as soon as a distance
-// exceeds `stop`. `hint` is a point of the surface near `t` (updated).
+// bound. A piece of the triangle is dropped when no point of it can be farther than `known`
+// (a distance already reached, or a bound one only wants to know is kept), by either of two
+// upper bounds: d + R, the distance d of its centroid c plus the largest distance R from c to
+// a corner (the distance to a surface is 1-Lipschitz), and the largest distance from a corner
+// to the one triangle closest to c (the distance to a triangle is convex, and the surface is
+// no farther than that triangle), which drops pieces that lie on the surface at once. Other
+// pieces are split into four, down to R <= `tolerance`. Returns the largest centroid distance
+// found (`known` if none exceeds it), so the true largest distance is at most the result +
+// `tolerance`. Stops as soon as a distance exceeds `stop`. `hint` is a point of the surface
+// near `t` (updated).
 inline double triangle_distance_bound(const Distance_triangle& t, const Distance_tree& to, double known,
-                                      double tolerance, double stop, Distance_point& hint)
+                                      double tolerance, double stop, Distance_hint& hint)
 {
   struct Piece { Distance_point a, b, c; };
   Piece stack[64];
@@ -261,10 +265,14 @@ inline double triangle_distance_bound(const Distance_triangle& t, const Distance
   while(n > 0) {
     const Piece q = stack[--n];
     const Distance_point c = CGAL::centroid(q.a, q.b, q.c);
-    hint = to.closest_point(c, hint);
-    const double d = std::sqrt(CGAL::squared_distance(c, hint));
+    hint = to.closest_point_and_primitive(c, hint);
+    const double d = std::sqrt(CGAL::squared_distance(c, hint.first));
     if(d > best) best = d;
     if(d > stop) return d;
+    const Distance_triangle& nearest = *hint.second;
+    const double convex = (std::max)({CGAL::squared_distance(q.a, nearest), CGAL::squared_distance(q.b, nearest),
+                                      CGAL::squared_distance(q.c, nearest)});
+    if(convex <= best * best) continue;
     const double r = std::sqrt((std::max)({CGAL::squared_distance(c, q.a), CGAL::squared_distance(c, q.b),
                                            CGAL::squared_distance(c, q.c)}));
     if(d + r <= best || r <= tolerance || n + 4 > 64) continue;
@@ -282,14 +290,14 @@ inline double triangle_distance_bound(const Distance_triangle& t, const Distance
 inline double directed_distance(const std::vector<Distance_triangle>& from, const Distance_tree& to, double tolerance)
 {
   if(from.empty()) return 0;
-  Distance_point hint = to.closest_point(from.front()[0]);
+  Distance_hint hint = to.closest_point_and_primitive(from.front()[0]);
   double best = 0;
   // A first lower bound from every triangle's centroid, so that the branch and bound prunes
   // from the start (with 0 it split the first triangles down to the tolerance).
   for(const Distance_triangle& t : from) {
     const Distance_point c = CGAL::centroid(t[0], t[1], t[2]);
-    hint = to.closest_point(c, hint);
-    best = (std::max)(best, std::sqrt(CGAL::squared_distance(c, hint)));
+    hint = to.closest_point_and_primitive(c, hint);
+    best = (std::max)(best, std::sqrt(CGAL::squared_distance(c, hint.first)));
   }
   for(const Distance_triangle& t : from)
     best = triangle_distance_bound(t, to, best, tolerance, (std::numeric_limits<double>::infinity)(), hint);

@@ -199,7 +199,7 @@ public:
     }
     // Towards the input: the changed faces only (every other face was within the bound).
     if(bounds_.enabled && !changed.empty()) {
-      DPoint hint = reference_.closest_point(changed.front()[0]); // (each query starts from the last)
+      Distance_hint hint = reference_.tree().closest_point_and_primitive(changed.front()[0]); // (each query starts from the last)
       for(const Triangle& t : changed) {
         if(triangle_distance_bound(t, reference_.tree(), limit_, 0.5 * spacing_, limit_, hint) > limit_) {
           v.failed = Fidelity_bound::hausdorff_distance;
