@@ -1829,10 +1829,6 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
           report.output_fidelity = compute_quad_mesh_fidelity(fidelity_reference, pm, 1. / 400, settings.threads > 1);
         }
       }
-    } else if(report.operations == 0) {
-      // pm is the input: distance 0 (measured, the branch and bound would split every
-      // triangle down to its tolerance, seconds on a small mesh stopped at once).
-      report.output_fidelity = internal::size_figures(fidelity_reference, pm);
     } else {
       report.output_fidelity = compute_quad_mesh_fidelity(fidelity_reference, pm, 1. / 400, settings.threads > 1);
     }
