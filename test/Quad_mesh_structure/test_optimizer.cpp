@@ -877,31 +877,48 @@ TEST(OptimizerStrongGuarantee, NonQuadInputThrowsAndLeavesMeshUnchanged)
 // The shifted cubes (the paper's Figure 1(b)): back to 6 patches, every quad kept
 // ---------------------------------------------------------------------------------------
 
-class OptimizerShiftedCube : public ::testing::TestWithParam<long> {};
+// n quads per cube edge, band shift s: every shift from 1 to n/2 of every n here.
+class OptimizerShiftedCube : public ::testing::TestWithParam<std::pair<std::size_t, long> > {};
 
 TEST_P(OptimizerShiftedCube, ReachesSixPatchesKeepingAllQuads)
 {
-  const long s = GetParam();
+  const std::size_t n = GetParam().first;
+  const long s = GetParam().second;
   Mesh m;
-  QMS::make_quad_cube(8, m, s);
+  QMS::make_quad_cube(n, m, s);
+  const std::size_t faces = m.number_of_faces();
   Recording_visitor v;
   const Invariants before(m);
   v.invariants = &before;
-  // (The visitor inspects `m`: no coarsening, see OptimizerEveryOperator.)
-  const Report r = run_and_check(m, "cube 8 band shift " + std::to_string(s), v,
+  const std::size_t folded_before = QMS::Fidelity_reference<K::Point_3>(m).folded_quads();
+  // (The visitor inspects `m`: no coarsening, see OptimizerEveryOperator. The distance bound
+  // is lifted: the sheared band cuts the cube's corners, the straightened cube does not.)
+  const std::string name = "cube " + std::to_string(n) + " band shift " + std::to_string(s);
+  const Report r = run_and_check(m, name, v,
                                  QMS::parameters::coarsen_uniform_refinements(false,
                                    QMS::parameters::maximum_hausdorff_distance(1.0, CGAL::parameters::random_seed(0))));
-  EXPECT_EQ(r.output_fidelity.folded_quads, 0u);
+  EXPECT_LE(r.output_fidelity.folded_quads, folded_before);
   EXPECT_LE(r.output_fidelity.size_growth_max, 4.0);
-  std::cout << "    cube 8 shift " << s << ": " << r.output.base_complex.number_of_patches << " patches, "
-            << m.number_of_faces() << " faces, " << count_valence(m, 3) << " valence-3 vertices\n";
+  std::cout << "    " << name << ": " << r.input.base_complex.number_of_patches << " -> "
+            << r.output.base_complex.number_of_patches << " patches, " << m.number_of_faces() << " faces, "
+            << count_valence(m, 3) << " valence-3 vertices, " << r.operations << " operators\n";
   EXPECT_EQ(r.output.base_complex.number_of_patches, 6u);
-  EXPECT_EQ(m.number_of_faces(), 384u);
+  EXPECT_EQ(m.number_of_faces(), faces);
   EXPECT_EQ(count_valence(m, 3), 8u);
 }
 
-INSTANTIATE_TEST_SUITE_P(BandShifts, OptimizerShiftedCube, ::testing::Values(1L, 2L, 3L, 4L),
-                         [](const ::testing::TestParamInfo<long>& info) { return "shift" + std::to_string(info.param); });
+std::vector<std::pair<std::size_t, long> > cube_grid()
+{
+  std::vector<std::pair<std::size_t, long> > grid;
+  for(std::size_t n : {6, 8, 10, 12, 16, 20})
+    for(long s = 1; s <= long(n / 2); ++s) grid.emplace_back(n, s);
+  return grid;
+}
+
+INSTANTIATE_TEST_SUITE_P(BandShifts, OptimizerShiftedCube, ::testing::ValuesIn(cube_grid()),
+                         [](const ::testing::TestParamInfo<std::pair<std::size_t, long> >& info) {
+                           return "n" + std::to_string(info.param.first) + "shift" + std::to_string(info.param.second);
+                         });
 
 // ---------------------------------------------------------------------------------------
 // Feature edges

@@ -173,7 +173,10 @@ public:
     std::size_t changed_helix_columns = 2;
     std::size_t improving_helices_per_round = 10; // helices with an improving correction to compare
     std::size_t helices_per_round = 120;         // helices searched at most per round (cost bound)
-    std::size_t lookahead_depth = 4;
+    // Deep and narrow: the shifted cubes (n <= 20, every shift) leave a local minimum through
+    // up to ten worse or equal states, which depth 4 missed for 10 of 36 of them; the node
+    // budget, which bounds the cost, is unchanged.
+    std::size_t lookahead_depth = 10;
     std::size_t lookahead_nodes = 40;
     // No look-ahead on larger inputs: it found nothing on any shared mesh (seeds 0 and 1;
     // fertility seeds 0-4 with and without a quad bound: the same results without it; the
@@ -1116,8 +1119,6 @@ public:
   // mesh it first flags the surroundings of the operator for apply_disjoint().
   GP_execution_result apply_pooled(Mesh& m, std::size_t i)
   {
-    touched_.resize(m.num_vertices(), 0);
-    block_around(m, pool_[i].e.op, touched_);
     blocked_.clear();
     if(m.number_of_faces() >= settings_.several_operators_from_faces) {
       blocked_.assign(m.num_vertices(), 0);
@@ -1191,7 +1192,7 @@ public:
       // mesh, flags and checks).
       if(!finder->trial(c.op.steps, long(c.op.predicted_removed_faces), true))
         throw std::logic_error("optimize_base_complex: an accepted operator did not execute again");
-      for(std::size_t w : around) blocked_[w] = touched_[w] = 1;
+      for(std::size_t w : around) blocked_[w] = 1;
       finder->commit(m);
       finder.reset(); // its flags describe the mesh before the operator
       pool_[i].alive = false;
@@ -1223,10 +1224,7 @@ public:
     // Inside the visitor the removal flags are already permuted: drop removed vertices first.
     for(std::size_t v = 0; v < blocked_.size(); ++v)
       if(blocked_[v] && m.is_removed(Vertex_index(typename Mesh::size_type(v)))) blocked_[v] = 0;
-    for(std::size_t v = 0; v < touched_.size(); ++v)
-      if(touched_[v] && m.is_removed(Vertex_index(typename Mesh::size_type(v)))) touched_[v] = 0;
     std::vector<char> blocked(blocked_.empty() ? 0 : m.number_of_vertices(), 0);
-    std::vector<char> touched(touched_.empty() ? 0 : m.number_of_vertices(), 0);
     auto remap = [&](const auto& vmap, const auto& hmap, const auto&) {
       for(auto& p : pool_)
         if(p.alive)
@@ -1245,38 +1243,13 @@ public:
       for(std::size_t v = 0; v < blocked_.size(); ++v)
         if(blocked_[v])
           blocked[std::size_t(vmap[Vertex_index(typename Mesh::size_type(v))])] = 1;
-      for(std::size_t v = 0; v < touched_.size(); ++v)
-        if(touched_[v])
-          touched[std::size_t(vmap[Vertex_index(typename Mesh::size_type(v))])] = 1;
     };
     m.collect_garbage(remap);
     blocked_.swap(blocked);
-    touched_.swap(touched);
-  }
-
-  // The vertices to smooth after a round: those of the faces around the operators applied
-  // since the last call, grown by `rings` rings of faces; empty (meaning: all) if the
-  // mesh was changed outside apply_pooled() and apply_disjoint(). Forgets them.
-  std::vector<char> take_smoothing_region(const Mesh& m, std::size_t rings)
-  {
-    std::vector<char> region;
-    region.swap(touched_);
-    if(region.empty() || whole_mesh_changed_) { whole_mesh_changed_ = false; return std::vector<char>(); }
-    region.resize(m.num_vertices(), 0);
-    for(std::size_t k = 0; k < rings; ++k) {
-      std::vector<char> grown = region;
-      for(auto v : m.vertices())
-        if(region[std::size_t(v)])
-          for(auto f : faces_around_target(m.halfedge(v), m))
-            if(f != Mesh::null_face())
-              for(auto w : vertices_around_face(m.halfedge(f), m)) grown[std::size_t(w)] = 1;
-      region.swap(grown);
-    }
-    return region;
   }
 
   // Forgets the pool (the mesh was changed outside apply_pooled()).
-  void clear_pool() { pool_.clear(); records_.clear(); alive_records_.clear(); touched_.clear(); whole_mesh_changed_ = true; uids_valid_ = false; }
+  void clear_pool() { pool_.clear(); records_.clear(); alive_records_.clear(); uids_valid_ = false; }
 
   // An operator worth applying: fewer patches, and more than `face_weight` patches gained
   // per quad removed.
@@ -1300,7 +1273,7 @@ public:
   }
 
   // Depth-first search over lossless GP-operators (worse states allowed) for a state with
-  // fewer than `target` patches; the shifted cubes need up to three worse states on the way.
+  // fewer than `target` patches (see Settings::lookahead_depth).
   // Returns the state and the operators leading to it.
   bool lookahead(Mesh& m, std::size_t patches, std::size_t target, std::size_t depth,
                  std::set<std::vector<long> >& visited, std::size_t& nodes,
@@ -1395,7 +1368,6 @@ private:
   std::vector<Helix_record> records_;
   std::vector<std::size_t> alive_records_; // the records of the latest detection, ascending
   std::vector<char> blocked_; // vertices near this round's applied operators
-  std::vector<char> touched_; // vertices near the operators applied since the last smoothing
   std::vector<Halfedge_index> loop_list_; // the halfedges loop_protection() flagged
   std::vector<unsigned> match_stamp_;     // same_uids()
   std::vector<std::uint32_t> uid_of_;     // halfedge index -> uid (ensure_uids())
@@ -1403,7 +1375,6 @@ private:
   bool uids_valid_ = false;
   std::vector<std::uint32_t> votes_;      // match_helices(), by record
   unsigned match_epoch_ = 0;
-  bool whole_mesh_changed_ = false;
 public:
   std::size_t face_floor_rejections_ = 0; // candidates dropped because of the quad floor
 private:
@@ -1470,24 +1441,6 @@ bool same_connectivity(const Mesh& a, const Mesh& b)
   for(auto h : a.halfedges())
     if(a.target(h) != b.target(h) || a.next(h) != b.next(h) || a.face(h) != b.face(h)) return false;
   return true;
-}
-
-// The input's own figures: its folded quads and size growth (at most 1), distance 0.
-template <class Point, class Mesh>
-Quad_mesh_fidelity size_figures(const Fidelity_reference<Point>& reference, const Mesh& m)
-{
-  Quad_mesh_fidelity r;
-  std::vector<double> growth;
-  for(auto f : m.faces()) {
-    const auto p = quad_corners(f, m);
-    r.folded_quads += is_folded_quad(p) ? 1 : 0;
-    growth.push_back(reference.growth(p));
-  }
-  if(!growth.empty()) {
-    r.size_growth_max = *std::max_element(growth.begin(), growth.end());
-    r.size_growth_p99 = percentile(growth, 99);
-  }
-  return r;
 }
 
 // The optimizer's input check (Invalid_quad_mesh before anything changes), then the garbage
@@ -1704,7 +1657,6 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
         // Large meshes: more operators this round, away from those applied (one helix
         // detection for several operators).
         optimizer.apply_disjoint(pm, patches, report.operations, max_ops, applied, accept);
-        optimizer.take_smoothing_region(pm, 0); // (smoothed in accept() already)
       } else {
         // Stuck: look for lossless operators through worse states to a better one.
         if(input_faces >= settings.lookahead_below_faces)

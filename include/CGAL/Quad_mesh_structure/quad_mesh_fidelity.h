@@ -315,6 +315,26 @@ inline double percentile(std::vector<double> v, double q)
   return v[i] + (x - double(i)) * (v[i + 1] - v[i]);
 }
 
+// The figures of `g` but the distance: its folded quads and size growth against `reference`
+// (the optimizer's figures of its input, whose distance is 0).
+template <class Point, class FaceGraph>
+Quad_mesh_fidelity size_figures(const Fidelity_reference<Point>& reference, const FaceGraph& g)
+{
+  Quad_mesh_fidelity r;
+  std::vector<double> growth;
+  for(auto f : faces(g)) {
+    if(CGAL::halfedges_around_face(halfedge(f, g), g).size() != 4) continue;
+    const auto p = quad_corners(f, g);
+    r.folded_quads += is_folded_quad(p) ? 1 : 0;
+    growth.push_back(reference.growth(p));
+  }
+  if(!growth.empty()) {
+    r.size_growth_max = *std::max_element(growth.begin(), growth.end());
+    r.size_growth_p99 = percentile(growth, 99);
+  }
+  return r;
+}
+
 } // namespace internal
 
 /// \ingroup PkgQuadMeshStructureOptimizerRef
@@ -330,23 +350,16 @@ template <class FaceGraph, class Point>
 Quad_mesh_fidelity compute_quad_mesh_fidelity(const Fidelity_reference<Point>& reference, const FaceGraph& g,
                                               double spacing = 1. / 400, bool two_threads = false)
 {
-  typedef internal::Distance_triangle Triangle;
-  Quad_mesh_fidelity r;
-  std::vector<Triangle> tris;
-  std::vector<double> growth;
-  for(auto f : faces(g)) {
-    if(CGAL::halfedges_around_face(halfedge(f, g), g).size() != 4) continue;
-    const auto p = internal::quad_corners(f, g);
-    r.folded_quads += internal::is_folded_quad(p) ? 1 : 0;
-    growth.push_back(reference.growth(p));
-    const auto d0 = internal::to_distance_point(p[0]), d1 = internal::to_distance_point(p[1]),
-               d2 = internal::to_distance_point(p[2]), d3 = internal::to_distance_point(p[3]);
-    tris.emplace_back(d0, d1, d2);
-    tris.emplace_back(d0, d2, d3);
-  }
-  if(growth.empty() || !(reference.diagonal() > 0)) return r;
-  r.size_growth_max = *std::max_element(growth.begin(), growth.end());
-  r.size_growth_p99 = internal::percentile(growth, 99);
+  Quad_mesh_fidelity r = internal::size_figures(reference, g);
+  std::vector<internal::Distance_triangle> tris;
+  for(auto f : faces(g))
+    if(CGAL::halfedges_around_face(halfedge(f, g), g).size() == 4) {
+      const auto p = internal::quad_corners(f, g);
+      const auto d0 = internal::to_distance_point(p[0]), d2 = internal::to_distance_point(p[2]);
+      tris.emplace_back(d0, internal::to_distance_point(p[1]), d2);
+      tris.emplace_back(d0, d2, internal::to_distance_point(p[3]));
+    }
+  if(tris.empty() || !(reference.diagonal() > 0)) return r;
   internal::Distance_tree tree(tris.begin(), tris.end());
   tree.accelerate_distance_queries();
   internal::Distance_tree reference_tree(reference.triangles().begin(), reference.triangles().end());

@@ -48,47 +48,6 @@ void run_parallel_tasks(std::size_t n, std::size_t lanes, const Task& task)
     if(e) std::rethrow_exception(e);
 }
 
-// One task on a second thread, joined on demand: the optimizer smooths a round's changes
-// there while the next round detects and matches its helices. Without a second thread (not
-// asked for, or none could be started) the task runs at once in the caller's thread. join()
-// rethrows the task's exception; the destructor joins and drops it (it runs while unwinding).
-class Background_task
-{
-public:
-  template <class F>
-  void start(F f, bool in_background)
-  {
-    join();
-    if(in_background) {
-      try {
-        m_thread = std::thread([this, f]() mutable {
-          try { f(); } catch(...) { m_error = std::current_exception(); }
-        });
-        return;
-      } catch(const std::system_error&) { // no thread: run it here
-      }
-    }
-    f();
-  }
-  void join()
-  {
-    if(m_thread.joinable()) m_thread.join();
-    if(m_error) {
-      std::exception_ptr e = m_error;
-      m_error = nullptr;
-      std::rethrow_exception(e);
-    }
-  }
-  ~Background_task()
-  {
-    if(m_thread.joinable()) m_thread.join();
-  }
-
-private:
-  std::thread m_thread;
-  std::exception_ptr m_error;
-};
-
 } // namespace internal
 } // namespace Quad_mesh_structure
 } // namespace CGAL
