@@ -34,6 +34,32 @@ target_link_libraries(Quad_mesh_structure INTERFACE CGAL::CGAL CGAL::Eigen3_supp
 if(QMS_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
+
+# The Python module, for /usr/bin/python3 (Debian's, which Blender 3.4 embeds) unless
+# Python3_EXECUTABLE says otherwise: built whenever that Python has pybind11.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+set(qms_pybind11_found OFF)
+if(Python3_FOUND)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pybind11; print(pybind11.get_cmake_dir())"
+                  OUTPUT_VARIABLE qms_pybind11_dir OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+  find_package(pybind11 CONFIG QUIET HINTS ${qms_pybind11_dir})
+  set(qms_pybind11_found ${pybind11_FOUND})
+endif()
+option(QMS_BUILD_PYTHON "Build the Python module quad_mesh_structure (needs pybind11)" ${qms_pybind11_found})
+if(QMS_BUILD_PYTHON)
+  if(NOT qms_pybind11_found)
+    message(FATAL_ERROR "QMS_BUILD_PYTHON is ON but pybind11 was not found for ${Python3_EXECUTABLE}")
+  endif()
+  set(QMS_PYTHON_MODULE_DIR ${CMAKE_BINARY_DIR}/python)
+  # Where Debian's python3 looks for modules installed under a prefix (/usr/local by default).
+  set(QMS_PYTHON_INSTALL_DIR
+      "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+      CACHE STRING "Install folder of the Python module, relative to CMAKE_INSTALL_PREFIX")
+  add_subdirectory(python)
+endif()
 if(QMS_BUILD_EXAMPLES)
   add_subdirectory(examples/Quad_mesh_structure)
 endif()

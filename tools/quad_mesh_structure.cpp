@@ -6,6 +6,8 @@
 //                                [--smoothing-iterations N] [--seed N] [--max-operations N] [--no-coarsening] [--quiet]
 //   quad_mesh_structure demo [--output-dir DIR]
 #include "json_writer.h"
+#include "optimize_options.h"
+#include "report_json.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -38,13 +40,15 @@
 #include <vector>
 
 namespace QMS = CGAL::Quad_mesh_structure;
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+using qms_tools::K;
+using qms_tools::Mesh;
 using qms_tools::Json;
+using qms_tools::Usage_error;
+using qms_tools::parse_double;
+using qms_tools::parse_count;
 
 namespace {
 
-struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
 struct Input_error : std::runtime_error { using std::runtime_error::runtime_error; };
 
 const char* usage_text =
@@ -98,24 +102,6 @@ Args parse(int argc, char** argv, int first, const std::vector<std::string>& fla
   return a;
 }
 
-double parse_double(const std::string& s, const std::string& what)
-{
-  char* end = nullptr;
-  const double d = std::strtod(s.c_str(), &end);
-  if(s.empty() || *end != '\0' || !std::isfinite(d))
-    throw Usage_error(what + " must be a number, got '" + s + "'");
-  return d;
-}
-
-unsigned long parse_count(const std::string& s, const std::string& what)
-{
-  char* end = nullptr;
-  const unsigned long v = std::strtoul(s.c_str(), &end, 10);
-  if(s.empty() || *end != '\0' || s[0] == '-')
-    throw Usage_error(what + " must be a non-negative integer, got '" + s + "'");
-  return v;
-}
-
 void read_mesh(const std::string& file, Mesh& m, bool repair)
 {
   const QMS::Mesh_check c = QMS::read_quad_mesh(file, m, QMS::parameters::repair_polygon_soup(repair));
@@ -126,34 +112,11 @@ void read_mesh(const std::string& file, Mesh& m, bool repair)
 // Feature edges from the dihedral angle, or none.
 Mesh::Property_map<Mesh::Edge_index, bool> feature_map(Mesh& m, const Args& a)
 {
-  auto efm = m.add_property_map<Mesh::Edge_index, bool>("e:is_feature", false).first;
-  if(a.has("--feature-angle")) {
-    const double angle = parse_double(a.get("--feature-angle"), "--feature-angle");
-    if(angle <= 0 || angle >= 180) throw Usage_error("--feature-angle must lie in (0, 180)");
-    CGAL::Polygon_mesh_processing::detect_sharp_edges(m, angle, efm);
-  }
-  return efm;
-}
-
-Json histogram_json(const std::map<unsigned int, std::size_t>& h) { return Json::object_of(h); }
-
-Json stats_json(const QMS::Quad_mesh_statistics& s, bool with_features, long q_helices = -1)
-{
-  Json j = Json::object();
-  j.set("vertices", s.vertices).set("edges", s.edges).set("faces", s.faces)
-   .set("boundary_edges", s.boundary_edges).set("euler_characteristic", s.euler_characteristic)
-   .set("all_quads", s.all_quads).set("singular_vertices", s.singular_vertices)
-   .set("valence_histogram", histogram_json(s.valences.interior))
-   .set("boundary_valence_histogram", histogram_json(s.valences.boundary))
-   .set("base_complex_patches", s.base_complex.number_of_patches)
-   .set("separatrix_edges", s.base_complex.number_of_separatrix_edges)
-   .set("base_complex_vertices", s.base_complex.number_of_base_complex_vertices);
-  if(q_helices >= 0)
-    j.set("q_helices", q_helices);
-  if(with_features)
-    j.set("feature_edges", s.base_complex_with_features.number_of_feature_edges)
-     .set("base_complex_patches_with_features", s.base_complex_with_features.number_of_patches);
-  return j;
+  std::optional<double> angle;
+  if(a.has("--feature-angle"))
+    angle = parse_double(a.get("--feature-angle"), "--feature-angle");
+  qms_tools::check_feature_angle(angle, "--feature-angle");
+  return qms_tools::add_feature_map(m, angle);
 }
 
 std::string histogram_text(const std::map<unsigned int, std::size_t>& h)
@@ -218,18 +181,8 @@ int cmd_stats(int argc, char** argv)
         std::cout << "    " << h.pitch << " " << h.turn_length << " " << h.length << " " << h.winding_number << "\n";
     }
   }
-  if(a.has("--json")) {
-    Json j = stats_json(s, with_features, nh);
-    j.set("pitch_zero_loops", helices.pitch_zero_loops.size());
-    if(a.has("--helices")) {
-      Json list = Json::array();
-      for(const auto& h : helices.helices)
-        list.push(Json::object().set("pitch", h.pitch).set("turn_length", h.turn_length)
-                    .set("length", h.length).set("winding_number", h.winding_number));
-      j.set("helices", list);
-    }
-    write_json(j, a.get("--json"));
-  }
+  if(a.has("--json"))
+    write_json(qms_tools::stats_report_json(s, helices, with_features, a.has("--helices")), a.get("--json"));
   return 0;
 }
 
@@ -342,92 +295,41 @@ struct Progress_visitor : QMS::Base_complex_optimization_visitor_base
   }
 };
 
-struct Optimize_result
+using qms_tools::Optimize_result;
+
+// The options of `optimize` from the command line, by the table the Python module reads too.
+qms_tools::Optimize_options optimize_options(const Args& a)
 {
-  QMS::Base_complex_optimization_report report;
-  double hausdorff_relative = 0;
-  QMS::Scaled_jacobian_statistics jacobian;
-};
+  qms_tools::Optimize_options o;
+  for(const auto& spec : qms_tools::optimize_option_specs()) {
+    const std::string flag = std::string("--") + spec.name;
+    if(!a.has(flag)) continue;
+    qms_tools::Option_value v;
+    switch(spec.kind) {
+      case qms_tools::Option_kind::flag: v.flag = true; break;
+      case qms_tools::Option_kind::count: v.count = parse_count(a.get(flag), flag); break;
+      case qms_tools::Option_kind::number: v.number = parse_double(a.get(flag), flag); break;
+    }
+    spec.set(o, v);
+  }
+  qms_tools::check_optimize_options(o, [](const char* name) { return std::string("--") + name; });
+  return o;
+}
+
+// The option names `optimize` accepts: the table's, and the two that shape its output.
+void optimize_option_names(std::vector<std::string>& flags, std::vector<std::string>& valued)
+{
+  flags = {"--quiet"};
+  valued = {"--json"};
+  for(const auto& spec : qms_tools::optimize_option_specs())
+    (spec.kind == qms_tools::Option_kind::flag ? flags : valued).push_back(std::string("--") + spec.name);
+}
 
 Optimize_result optimize_mesh(Mesh& m, Mesh::Property_map<Mesh::Edge_index, bool> efm, const Args& a)
 {
   Progress_visitor visitor;
   visitor.quiet = a.has("--quiet");
-  const Mesh input = m;
-  const unsigned smoothing = unsigned(a.has("--smoothing-iterations")
-                                       ? parse_count(a.get("--smoothing-iterations"), "--smoothing-iterations") : 2);
-  const unsigned seed = unsigned(a.has("--seed") ? parse_count(a.get("--seed"), "--seed") : 0);
-  const std::size_t max_ops = a.has("--max-operations") ? parse_count(a.get("--max-operations"), "--max-operations")
-                                                       : (std::numeric_limits<std::size_t>::max)();
-  const double w = a.has("--face-loss-weight") ? parse_double(a.get("--face-loss-weight"), "--face-loss-weight") : 0.0;
-  const std::size_t min_faces = a.has("--min-faces") ? parse_count(a.get("--min-faces"), "--min-faces") : 0;
-  // --min-faces replaces the ratio (the library takes the larger of the two when both are given).
-  const double min_ratio = a.has("--min-faces") ? 0.0
-                         : a.has("--min-face-ratio") ? parse_double(a.get("--min-face-ratio"), "--min-face-ratio") : 0.7;
-  const double max_growth = a.has("--max-size-growth") ? parse_double(a.get("--max-size-growth"), "--max-size-growth") : 4.0;
-  const double max_hausdorff = a.has("--max-hausdorff") ? parse_double(a.get("--max-hausdorff"), "--max-hausdorff") : 0.01;
-  const unsigned starts = a.has("--starts") ? unsigned(parse_count(a.get("--starts"), "--starts")) : 1u;
-  if(starts == 0) throw Usage_error("--starts takes a positive number");
-  if(!(min_ratio >= 0 && min_ratio <= 1)) throw Usage_error("--min-face-ratio takes a number in [0, 1]");
-  if(!(max_growth > 0)) throw Usage_error("--max-size-growth takes a positive number");
-  if(!(max_hausdorff >= 0)) throw Usage_error("--max-hausdorff takes a number >= 0");
-  const unsigned threads = a.has("--threads") ? unsigned(parse_count(a.get("--threads"), "--threads"))
-                                              : (std::max)(1u, std::thread::hardware_concurrency());
-  if(threads == 0) throw Usage_error("--threads takes a positive number");
-  Optimize_result r;
-  r.report = QMS::optimize_base_complex(m,
-    QMS::parameters::edge_is_feature_map(efm,
-    QMS::parameters::allow_singularity_merges(a.has("--allow-singularity-merges"),
-    QMS::parameters::number_of_smoothing_iterations(smoothing,
-    QMS::parameters::maximum_number_of_operations(max_ops,
-    QMS::parameters::face_loss_weight(w,
-    QMS::parameters::minimum_number_of_faces(min_faces,
-    QMS::parameters::number_of_threads(threads,
-    QMS::parameters::coarsen_uniform_refinements(!a.has("--no-coarsening"),
-    QMS::parameters::respect_fidelity_bounds(!a.has("--unbounded"),
-    QMS::parameters::minimum_face_ratio(min_ratio,
-    QMS::parameters::maximum_size_growth(max_growth,
-    QMS::parameters::maximum_hausdorff_distance(max_hausdorff,
-    QMS::parameters::number_of_starts(starts,
-    CGAL::parameters::random_seed(seed).visitor(std::ref(visitor))))))))))))))));
-  r.hausdorff_relative = r.report.output_fidelity.hausdorff_relative;
-  r.jacobian = QMS::scaled_jacobian_statistics(m);
-  return r;
-}
-
-Json optimize_json(const Optimize_result& r, bool with_features)
-{
-  const auto& rep = r.report;
-  Json j = Json::object();
-  j.set("input", stats_json(rep.input, with_features, long(rep.input_q_helices)))
-   .set("output", stats_json(rep.output, with_features, long(rep.output_q_helices)))
-   .set("operations", rep.operations)
-   .set("reached_maximum_number_of_operations", rep.reached_maximum_number_of_operations)
-   .set("rounds", rep.rounds)
-   .set("candidates_evaluated", rep.candidates_evaluated)
-   .set("refinement_levels", rep.refinement_levels)
-   .set("seconds", rep.seconds)
-   .set("seconds_by_phase", Json::object().set("detection", rep.seconds_detection).set("search", rep.seconds_search)
-                              .set("evaluation", rep.seconds_evaluation).set("smoothing", rep.seconds_smoothing))
-   .set("hausdorff_relative", r.hausdorff_relative)
-   .set("min_scaled_jacobian", r.jacobian.minimum)
-   .set("mean_scaled_jacobian", r.jacobian.mean)
-   .set("inverted_quads", r.jacobian.inverted);
-  auto fidelity = [](const QMS::Quad_mesh_fidelity& f) {
-    return Json::object().set("folded_quads", f.folded_quads).set("size_growth_max", f.size_growth_max)
-                         .set("size_growth_p99", f.size_growth_p99).set("hausdorff_relative", f.hausdorff_relative);
-  };
-  j.set("fidelity", Json::object().set("input", fidelity(rep.input_fidelity)).set("output", fidelity(rep.output_fidelity)));
-  j.set("stopped_by", rep.stopped_by);
-  j.set("starts", std::size_t(rep.starts)).set("seed", std::size_t(rep.seed));
-  j.set("rejected_by", Json::object().set("folded_quads", rep.rejections[1]).set("size_growth", rep.rejections[2])
-                         .set("hausdorff_distance", rep.rejections[3]).set("minimum_face_ratio", rep.rejections[4])
-                         .set("lookahead_paths", rep.rejected_lookahead_paths));
-  Json traj = Json::array();
-  for(const auto& t : rep.trajectory)
-    traj.push(Json::object().set("operations", t.operations).set("faces", t.faces).set("patches", t.patches));
-  j.set("trajectory", traj);
-  return j;
+  return qms_tools::run_optimize(m, efm, optimize_options(a), visitor);
 }
 
 void print_optimize(std::ostream& os, const Optimize_result& r)
@@ -453,10 +355,9 @@ void print_optimize(std::ostream& os, const Optimize_result& r)
 
 int cmd_optimize(int argc, char** argv)
 {
-  const Args a = parse(argc, argv, 2, {"--repair", "--allow-singularity-merges", "--quiet", "--no-coarsening", "--unbounded"},
-                       {"--json", "--feature-angle", "--smoothing-iterations", "--seed", "--max-operations",
-                        "--face-loss-weight", "--min-faces", "--threads", "--max-size-growth", "--max-hausdorff",
-                        "--min-face-ratio", "--starts"});
+  std::vector<std::string> flags, valued;
+  optimize_option_names(flags, valued);
+  const Args a = parse(argc, argv, 2, flags, valued);
   if(a.positional.size() != 2) throw Usage_error("optimize takes IN and OUT");
   Mesh m;
   read_mesh(a.positional[0], m, a.has("--repair"));
@@ -470,7 +371,7 @@ int cmd_optimize(int argc, char** argv)
     print_optimize(std::cout, r);
   }
   if(a.has("--json"))
-    write_json(optimize_json(r, a.has("--feature-angle")), a.get("--json"));
+    write_json(qms_tools::optimize_json(r, a.has("--feature-angle")), a.get("--json"));
   return 0;
 }
 

@@ -929,6 +929,58 @@ Mesh_check read_polygon_soup_checked(const std::string& data, const std::string&
 } // namespace internal
 
 /// \ingroup PkgQuadMeshStructureIORef
+/// Builds an all-quad mesh from a polygon soup in memory (the Python module's arrays, say)
+/// with the checks and the repair of `read_quad_mesh()`: `pm` is cleared first, and on failure
+/// left empty with the defect in the result. Vertex `i` and face `f` of the soup are vertex
+/// `i` and face `f` of `pm` unless `repair_polygon_soup` removed isolated vertices or
+/// duplicated vertices to orient the faces. Does not throw.
+///
+/// \tparam PointRange a random-access range of points of `pm`'s point type
+/// \tparam PolygonRange a random-access range of ranges of vertex indices
+/// \param points the vertices of the soup (changed only by the repair)
+/// \param polygons the faces of the soup (changed only by the repair)
+/// \param pm the mesh to build
+/// \param np optional named parameters: `repair_polygon_soup`, as for `read_quad_mesh()`
+template <class PointRange, class PolygonRange, class PolygonMesh, class NamedParameters = parameters::Default>
+Mesh_check polygon_soup_to_quad_mesh(PointRange& points, PolygonRange& polygons, PolygonMesh& pm,
+                                     const NamedParameters& np = parameters::default_values())
+{
+  const bool repair = CGAL::parameters::choose_parameter(
+    CGAL::parameters::get_parameter(np, internal_np::repair_polygon_soup), false);
+  clear(pm);
+  Mesh_check c;
+  try {
+    c = check_quad_polygon_soup(points, polygons, repair);
+    if(c && repair) {
+      CGAL::Polygon_mesh_processing::remove_isolated_points_in_polygon_soup(points, polygons);
+      if(!CGAL::Polygon_mesh_processing::orient_polygon_soup(points, polygons))
+        c = internal::defect(Mesh_defect::inconsistent_orientation,
+                             "the faces cannot be oriented consistently (non-orientable surface)");
+      else
+        c = check_quad_polygon_soup(points, polygons, false);
+    }
+    if(c && !CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
+      c = internal::defect(Mesh_defect::invalid_halfedge_structure,
+                           "the faces do not form an oriented manifold surface");
+    if(c) {
+      CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, pm);
+      if(!CGAL::is_valid_polygon_mesh(pm))
+        c = internal::defect(Mesh_defect::invalid_halfedge_structure,
+                             "the halfedge structure built from the faces is not valid");
+    }
+  } catch(const std::bad_alloc&) {
+    c = internal::defect(Mesh_defect::unreadable_file, "not enough memory to build the mesh");
+  } catch(const std::exception& e) {
+    c = internal::defect(Mesh_defect::unreadable_file, std::string("cannot build the mesh: ") + e.what());
+  }
+  if(!c) {
+    clear(pm);
+    c.message = internal::one_line(c.message);
+  }
+  return c;
+}
+
+/// \ingroup PkgQuadMeshStructureIORef
 /// Reads an all-quad mesh from an OFF (ASCII or binary), OBJ or PLY (ASCII or binary) file,
 /// by extension (case-insensitive), into `pm`, which is cleared first. On failure `pm` is
 /// left empty and the result says why in one line: the defect, and for a parse error the
@@ -981,30 +1033,13 @@ Mesh_check read_quad_mesh(const std::string& filename, PolygonMesh& pm,
   try {
     c = internal::read_polygon_soup_checked(data, internal::lowercase_extension(filename), points, polygons);
     std::string().swap(data);
-    if(c)
-      c = check_quad_polygon_soup(points, polygons, repair);
-    if(c && repair) {
-      CGAL::Polygon_mesh_processing::remove_isolated_points_in_polygon_soup(points, polygons);
-      if(!CGAL::Polygon_mesh_processing::orient_polygon_soup(points, polygons))
-        c = internal::defect(Mesh_defect::inconsistent_orientation,
-                             "the faces cannot be oriented consistently (non-orientable surface)");
-      else
-        c = check_quad_polygon_soup(points, polygons, false);
-    }
-    if(c && !CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(polygons))
-      c = internal::defect(Mesh_defect::invalid_halfedge_structure,
-                           "the faces do not form an oriented manifold surface");
-    if(c) {
-      CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, pm);
-      if(!CGAL::is_valid_polygon_mesh(pm))
-        c = internal::defect(Mesh_defect::invalid_halfedge_structure,
-                             "the halfedge structure built from the file is not valid");
-    }
   } catch(const std::bad_alloc&) {
     c = internal::defect(Mesh_defect::unreadable_file, "not enough memory to read the file");
   } catch(const std::exception& e) {
     c = internal::defect(Mesh_defect::unreadable_file, std::string("cannot read the file: ") + e.what());
   }
+  if(c)
+    c = polygon_soup_to_quad_mesh(points, polygons, pm, np);
   if(!c)
     return fail(c);
   return c;
