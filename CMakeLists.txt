@@ -59,6 +59,8 @@ if(QMS_BUILD_PYTHON)
       "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
       CACHE STRING "Install folder of the Python module, relative to CMAKE_INSTALL_PREFIX")
   add_subdirectory(python)
+  include(GNUInstallDirs)
+  add_subdirectory(blender)
 endif()
 if(QMS_BUILD_EXAMPLES)
   add_subdirectory(examples/Quad_mesh_structure)

@@ -398,6 +398,10 @@ PYBIND11_MODULE(quad_mesh_structure, m)
     "    q.stats(V, F)['base_complex_patches']\n"
     "    V2, F2, report = q.optimize(V, F, seed=0)\n";
   m.attr("__version__") = QMS_VERSION;
+  // The option names optimize() takes, from the table the CLI reads (the tests check the stubs).
+  py::list names;
+  for(const auto& spec : qms_tools::optimize_option_specs()) names.append(python_name(spec.name));
+  m.attr("OPTIMIZE_OPTIONS") = py::tuple(names);
 
   m.def("read_mesh", &read_mesh, py::arg("path"), py::arg("repair") = false,
         "read_mesh(path, repair=False) -> (V, F)\n\n"
