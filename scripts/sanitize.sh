@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (issue 8): configures
 # build-asan with -fsanitize=address,undefined -fno-sanitize-recover=undefined -O1 -g (CGAL
-# assertions on: no NDEBUG), builds the CLI and every test_* target and runs them with ctest.
+# assertions on: no NDEBUG), builds the CLI and every test_* target and runs them with ctest
+# (not the Python module: an ASan runtime cannot be loaded into an unsanitized python3).
 # Any sanitizer report fails the run.
 #   SANITIZE_JOBS=1 bash scripts/sanitize.sh          # build/test parallelism (default nproc)
 #   SANITIZE_CTEST_EXCLUDE='Suite\.Test' ...          # extra ctest -E regex (consumer_project is
@@ -20,7 +21,7 @@ flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-fr
 start=$(date +%s)
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DQMS_BUILD_BENCHMARKS=OFF -DQMS_BUILD_EXAMPLES=OFF -DQMS_BUILD_TOOLS=ON > /dev/null
+  -DQMS_BUILD_BENCHMARKS=OFF -DQMS_BUILD_EXAMPLES=OFF -DQMS_BUILD_TOOLS=ON -DQMS_BUILD_PYTHON=OFF > /dev/null
 # Without SANITIZE_TARGETS, everything configured (the CLI, the tools, every test_*) in one
 # call: each target is one translation unit, and CMake's top-level Makefile is .NOTPARALLEL,
 # so naming targets builds them one after another on one core (a 963-1316 s build on CI).
