@@ -70,7 +70,7 @@ class OBJECT_OT_quad_structure_optimize(bpy.types.Operator):
     bl_options = {'REGISTER', 'UNDO'}
 
     seed: IntProperty(name="Seed", description="Random seed of the optimizer", default=0, min=0)
-    min_face_ratio: FloatProperty(name="Minimum Face Ratio", description="Keep at least this fraction of the quads",
+    min_face_ratio: FloatProperty(name="Min Face Ratio", description="Keep at least this fraction of the quads",
                                   default=0.7, min=0.0, max=1.0)
     bounds: EnumProperty(
         name="Bounds",
