@@ -294,7 +294,11 @@ qms_tools::Optimize_options options_from(const py::kwargs& kwargs)
         if(is_bool || !py::isinstance<py::int_>(v)) throw py::type_error(name + " must be an int");
         if(v.cast<py::int_>() < py::int_(0))
           throw py::value_error(name + " must be a non-negative integer, got " + py::str(v).cast<std::string>());
-        value.count = v.cast<unsigned long long>();
+        try {
+          value.count = v.cast<unsigned long long>();
+        } catch(const py::cast_error&) {
+          throw py::value_error(name + " is too large, got " + py::str(v).cast<std::string>());
+        }
         break;
       }
       case qms_tools::Option_kind::number:

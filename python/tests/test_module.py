@@ -257,6 +257,25 @@ def test_bad_options():
         q.optimize(V, F, progress=3)
 
 
+@pytest.mark.parametrize("V,F", [
+    (None, None), ("abc", [[0, 1, 2, 3]]), (np.zeros((3, 3, 3)), [[0, 1, 2]]),
+    (np.zeros((4, 3), dtype=complex), [[0, 1, 2, 3]]), (np.zeros((4, 3)), np.ones((1, 4), dtype=bool)),
+    (np.zeros((4, 3)), [[0, 1, "a", 3]]), (np.zeros((4, 3)), [[0, 1, 2, 3], [0, "a"]]),
+    (np.zeros((4, 3)), [[[0, 1], [2, 3]]]), (np.zeros((4, 3)), np.array([[0, 1, 2, 2**63 + 5]], dtype=np.uint64)),
+    (np.full((4, 3), np.inf), [[0, 1, 2, 3]]), (np.zeros((4, 3)), [[0, 1, 2, 3, 3]]),
+])
+def test_garbage_raises_and_never_crashes(V, F):
+    for call in (q.stats, q.base_complex, q.separatrix_edges, q.q_helices, q.optimize):
+        with pytest.raises((ValueError, TypeError)):
+            call(V, F)
+
+
+def test_huge_option_values():
+    V, F = grid(2, 2)
+    with pytest.raises(ValueError, match="seed is too large"):
+        q.optimize(V, F, seed=2**70)
+
+
 def test_read_mesh_errors(tmp_path):
     with pytest.raises(ValueError, match=r"^/nonexistent/x\.off: cannot open '/nonexistent/x\.off' \[unreadable_file\]$"):
         q.read_mesh("/nonexistent/x.off")
