@@ -46,5 +46,6 @@ def optimize(
     max_hausdorff: Optional[float] = None,
     min_face_ratio: Optional[float] = None,
     starts: Optional[int] = None,
+    time_limit: Optional[float] = None,
 ) -> Tuple[npt.NDArray[np.float64], npt.NDArray[np.int64], Dict[str, Any]]:
     """Optimizes the base complex; returns (V2, F2, report), report as `optimize --json`."""

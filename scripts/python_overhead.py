@@ -8,8 +8,9 @@ For every mesh, alternately: the CLI as a process (`optimize IN OUT --quiet --js
 optimize, write) and a Python process (import, read_mesh(), optimize()), each `--runs` times.
 Prints medians over the runs: both processes' wall times, the optimize() call's wall time, the
 optimizer's own `seconds` in each report, the binding's overhead (call - seconds in the same run:
-array conversion, mesh building, report dict) and that of the whole Python route (Python process
-- CLI process of the same run).
+array conversion, mesh building, report dict), that of the whole Python route (Python process
+- CLI process of the same run), and the same outside the optimizer (each process's wall time
+less its optimizer's seconds: the optimizer's own time varies from run to run on a busy machine).
 """
 import argparse
 import json
@@ -43,11 +44,11 @@ def main():
     cli = os.path.join(a.build, "bin", "quad_mesh_structure")
     env = dict(os.environ, PYTHONPATH=os.path.join(a.build, "python"))
     print("| mesh | CLI process (s) | CLI optimizer (s) | Python process (s) | optimize() call (s) | "
-          "Python optimizer (s) | call - optimizer (s) | Python - CLI (s) |")
-    print("|---|---|---|---|---|---|---|---|")
+          "Python optimizer (s) | call - optimizer (s) | Python - CLI (s) | Python - CLI outside the optimizer (s) |")
+    print("|---|---|---|---|---|---|---|---|---|")
     with tempfile.TemporaryDirectory() as tmp:
         for mesh in a.meshes:
-            rows = {k: [] for k in ("cli", "cli_seconds", "py", "call", "py_seconds", "binding", "route")}
+            rows = {k: [] for k in ("cli", "cli_seconds", "py", "call", "py_seconds", "binding", "route", "rest")}
             results = set()
             for _ in range(a.runs):
                 out, rep = os.path.join(tmp, "out.off"), os.path.join(tmp, "r.json")
@@ -69,10 +70,13 @@ def main():
                 results.add((r["faces"], r["patches"]))
                 rows["binding"].append(r["call"] - r["seconds"])
                 rows["route"].append(rows["py"][-1] - rows["cli"][-1])
+                # Outside the optimizer: Python's import, read and conversions against the CLI's
+                # start, read and write (the optimizer's own time varies from run to run).
+                rows["rest"].append((rows["py"][-1] - r["seconds"]) - (rows["cli"][-1] - rows["cli_seconds"][-1]))
             m = {k: statistics.median(v) for k, v in rows.items()}
             same = "" if len(results) == 1 else f" (results differ: {sorted(results)})"
             print(f"| {os.path.basename(mesh)} | {m['cli']:.3f} | {m['cli_seconds']:.3f} | {m['py']:.3f} | "
-                  f"{m['call']:.3f} | {m['py_seconds']:.3f} | {m['binding']:.3f} | {m['route']:+.3f} |{same}")
+                  f"{m['call']:.3f} | {m['py_seconds']:.3f} | {m['binding']:.3f} | {m['route']:+.3f} | {m['rest']:+.3f} |{same}")
             sys.stdout.flush()
 
 

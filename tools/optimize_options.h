@@ -52,6 +52,7 @@ struct Optimize_options
   double max_hausdorff = 0.01;
   std::optional<double> min_face_ratio;
   unsigned starts = 1;
+  double time_limit = std::numeric_limits<double>::infinity();
 };
 
 // A value as given on the command line or by Python, before it is stored.
@@ -108,6 +109,8 @@ inline const std::vector<Option_spec>& optimize_option_specs()
      [](O& o, const V& v) { o.min_face_ratio = v.number; }},
     {"starts", Option_kind::count, "independent greedy runs, the best one kept (default 1)",
      [](O& o, const V& v) { o.starts = unsigned(v.count); }},
+    {"time-limit", Option_kind::number, "stop the search after this many seconds with the best state so far (default: none)",
+     [](O& o, const V& v) { o.time_limit = v.number; }},
   };
   return specs;
 }
@@ -147,6 +150,7 @@ inline void check_optimize_options(const Optimize_options& o,
   if(!(o.max_size_growth > 0)) throw Usage_error(what("max-size-growth") + " takes a positive number");
   if(!(o.max_hausdorff >= 0)) throw Usage_error(what("max-hausdorff") + " takes a number >= 0");
   if(o.threads && *o.threads == 0) throw Usage_error(what("threads") + " takes a positive number");
+  if(!(o.time_limit >= 0)) throw Usage_error(what("time-limit") + " takes a number of seconds >= 0");
 }
 
 // Feature edges from the dihedral angle, or none: the map `optimize_base_complex()` and the
@@ -190,7 +194,8 @@ Optimize_result run_optimize(Mesh& m, Edge_flags efm, const Optimize_options& o,
     QMS::parameters::maximum_size_growth(o.max_size_growth,
     QMS::parameters::maximum_hausdorff_distance(o.max_hausdorff,
     QMS::parameters::number_of_starts(o.starts,
-    CGAL::parameters::random_seed(o.seed).visitor(std::ref(visitor))))))))))))))));
+    QMS::parameters::time_limit(o.time_limit,
+    CGAL::parameters::random_seed(o.seed).visitor(std::ref(visitor)))))))))))))))));
   r.hausdorff_relative = r.report.output_fidelity.hausdorff_relative;
   r.jacobian = QMS::scaled_jacobian_statistics(m);
   return r;

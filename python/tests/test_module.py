@@ -357,6 +357,30 @@ def test_progress_exception_propagates(botijo):
         q.optimize(*botijo, max_operations=5, threads=1, progress=progress)
 
 
+def test_progress_false_stops_with_the_best_state(botijo):
+    def progress(operations, faces, patches):
+        return operations < 2  # False after the second operator
+
+    V2, F2, report = q.optimize(*botijo, threads=2, progress=progress)
+    assert report["operations"] == 2 and report["stopped_by"] == "visitor"
+    # The run stopped after two operators is the run limited to two operators.
+    V3, F3, limited = q.optimize(*botijo, threads=2, max_operations=2)
+    assert np.array_equal(F2, F3) and np.array_equal(V2, V3)
+    assert report["output"] == limited["output"]
+    # None and True go on.
+    _, _, full = q.optimize(*botijo, threads=2, max_operations=3, progress=lambda *a: None)
+    assert full["operations"] == 3
+
+
+def test_time_limit_zero_applies_nothing(cli, tmp_path, botijo):
+    V2, F2, report = q.optimize(*botijo, time_limit=0.0)
+    assert report["operations"] == 0 and report["stopped_by"] == "time_limit"
+    assert np.array_equal(F2, botijo[1])
+    check_optimize_equals_cli(cli, tmp_path, "botijo_miq_qex_1056q.obj", ["--time-limit", "0"], {"time_limit": 0})
+    with pytest.raises(ValueError, match="time_limit takes a number of seconds >= 0"):
+        q.optimize(*botijo, time_limit=-1)
+
+
 def test_gil_is_released_while_optimizing(botijo):
     ticks = [0]
     done = threading.Event()
