@@ -381,6 +381,18 @@ def test_time_limit_zero_applies_nothing(cli, tmp_path, botijo):
         q.optimize(*botijo, time_limit=-1)
 
 
+def test_ctrl_c_interrupts_a_run(fertility):
+    import signal
+    # A whole fertility run takes seconds; SIGINT arrives 0.3 s in, while the GIL is released.
+    timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            q.optimize(*fertility, threads=2)
+    finally:
+        timer.cancel()
+
+
 def test_gil_is_released_while_optimizing(botijo):
     ticks = [0]
     done = threading.Event()
