@@ -81,7 +81,7 @@ inline const std::vector<Option_spec>& optimize_option_specs()
   static const std::vector<Option_spec> specs = {
     {"repair", Option_kind::flag, "orient flipped faces and drop isolated vertices instead of rejecting the mesh",
      [](O& o, const V& v) { o.repair = v.flag; }},
-    {"feature-angle", Option_kind::number, "edges whose dihedral angle exceeds DEG degrees are features (never shifted nor merged)",
+    {"feature-angle", Option_kind::number, "edges whose dihedral angle exceeds this many degrees are features (never shifted nor merged)",
      [](O& o, const V& v) { o.feature_angle = v.number; }},
     {"allow-singularity-merges", Option_kind::flag, "let operators merge singular vertices",
      [](O& o, const V& v) { o.allow_singularity_merges = v.flag; }},
@@ -93,7 +93,7 @@ inline const std::vector<Option_spec>& optimize_option_specs()
      [](O& o, const V& v) { o.max_operations = std::size_t(v.count); }},
     {"face-loss-weight", Option_kind::number, "weight of lost quads against removed patches (default 0)",
      [](O& o, const V& v) { o.face_loss_weight = v.number; }},
-    {"min-faces", Option_kind::count, "keep at least this many quads (replaces min-face-ratio)",
+    {"min-faces", Option_kind::count, "keep at least this many quads (instead of the minimum face ratio)",
      [](O& o, const V& v) { o.min_faces = std::size_t(v.count); }},
     {"threads", Option_kind::count, "threads (default: the cores of this machine); the result is the same with any number",
      [](O& o, const V& v) { o.threads = unsigned(v.count); }},
