@@ -308,7 +308,7 @@ def test_repair_orients_a_flipped_face():
 # --- meshio, determinism, progress, the GIL -----------------------------------------------------
 
 def test_meshio_round_trip(tmp_path, botijo):
-    meshio = pytest.importorskip("meshio")
+    import meshio  # python3-meshio (scripts/setup.sh): a missing package fails the test
     m = meshio.read(mesh_path("botijo_miq_qex_1056q.obj"))
     F = m.get_cells_type("quad")
     assert np.array_equal(F, botijo[1]) and np.allclose(m.points, botijo[0])
