@@ -3,9 +3,17 @@
 //   quad_mesh_structure stats MESH [--json FILE|-] [--feature-angle DEG] [--repair]
 //   quad_mesh_structure base-complex MESH OUT [--patches OUT.ply] [--feature-angle DEG] [--repair]
 //   quad_mesh_structure optimize IN OUT [--json FILE|-] [--feature-angle DEG] [--allow-singularity-merges]
-//                                [--smoothing-iterations N] [--seed N] [--max-operations N] [--no-coarsening] [--quiet]
+//                                [--smoothing-iterations N] [--seed N] [--max-operations N] [--no-coarsening]
+//                                [--time-limit SECONDS] [--quiet]
 //   quad_mesh_structure demo [--output-dir DIR]
+//
+// Every file is written through Atomic_file_writer (a complete file or the old one, never a
+// partial one). SIGINT / SIGTERM during optimize stop the search at its next operator
+// boundary and write the best state (exit 130 / 143); a second one ends the process at once.
+#include "atomic_file_writer.h"
 #include "json_writer.h"
+#include "optimize_options.h"
+#include "report_json.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -24,7 +32,10 @@
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include <cctype>
 #include <cmath>
+#include <csignal>
+#include <cstring>
 #include <filesystem>
 #include <cstdlib>
 #include <functional>
@@ -37,14 +48,19 @@
 #include <thread>
 #include <vector>
 
+#include <unistd.h>
+
 namespace QMS = CGAL::Quad_mesh_structure;
-typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
-typedef CGAL::Surface_mesh<K::Point_3> Mesh;
+using qms_tools::K;
+using qms_tools::Mesh;
 using qms_tools::Json;
+using qms_tools::Usage_error;
+using qms_tools::parse_double;
+using qms_tools::parse_count;
+using qms_tools::Write_error;
 
 namespace {
 
-struct Usage_error : std::runtime_error { using std::runtime_error::runtime_error; };
 struct Input_error : std::runtime_error { using std::runtime_error::runtime_error; };
 
 const char* usage_text =
@@ -53,7 +69,7 @@ const char* usage_text =
   "  quad_mesh_structure base-complex MESH OUT [--patches OUT.ply] [--feature-angle DEG] [--repair]\n"
   "  quad_mesh_structure optimize IN OUT [--json FILE|-] [--feature-angle DEG] [--allow-singularity-merges]\n"
   "                     [--smoothing-iterations N] [--seed N] [--max-operations N] [--face-loss-weight W]\n"
-  "                     [--min-faces N] [--threads N] [--no-coarsening] [--quiet]\n"
+  "                     [--min-faces N] [--threads N] [--no-coarsening] [--time-limit SECONDS] [--quiet]\n"
   "  quad_mesh_structure demo [--output-dir DIR]\n"
   "MESH: an all-quad OFF, OBJ or PLY file. --repair orients flipped faces and drops isolated\n"
   "vertices instead of rejecting the file. --feature-angle marks edges whose dihedral angle\n"
@@ -63,7 +79,87 @@ const char* usage_text =
   "--threads: threads of optimize (default: the cores of this machine); the result is the same\n"
   "with any number. A uniform refinement (each quad of a coarser mesh split into four, as by\n"
   "Catmull-Clark subdivision) is optimized on the coarsest mesh it refines and refined back;\n"
-  "--no-coarsening optimizes it as it is.\n";
+  "--no-coarsening optimizes it as it is.\n"
+  "--time-limit stops the search after SECONDS and writes the best state so far (exit 0);\n"
+  "SIGINT or SIGTERM (Ctrl-C) does the same once (exit 130 / 143, stopped_by \"interrupted\"),\n"
+  "a second one ends at once without writing. Files are written to a temporary file in the\n"
+  "target's directory and renamed over the target when complete, so OUT may be IN; on a\n"
+  "write failure the target is left as it was and the exit code is 74.\n";
+
+// The first SIGINT / SIGTERM of optimize: the visitor asks the optimizer to stop. Only this
+// flag is touched in the handler (async-signal-safe).
+volatile std::sig_atomic_t interrupted_by = 0;
+
+extern "C" void on_stop_signal(int sig)
+{
+  if(interrupted_by != 0) { // the second: no more writing, and no temporary file left behind
+    qms_tools::remove_temporary_file_in_progress();
+    ::_exit(128 + sig);
+  }
+  interrupted_by = sig;
+}
+
+// Every command but optimize: a signal ends the process as by default, without leaving the
+// temporary file of a write in progress.
+extern "C" void on_exit_signal(int sig)
+{
+  qms_tools::remove_temporary_file_in_progress();
+  ::_exit(128 + sig);
+}
+
+void install_signal_handlers(void (*handler)(int))
+{
+  struct sigaction sa;
+  std::memset(&sa, 0, sizeof sa);
+  sa.sa_handler = handler;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+// The lower-case extension of `file`, without the dot.
+std::string extension_of(const std::string& file)
+{
+  const std::string::size_type dot = file.rfind('.'), slash = file.rfind('/');
+  if(dot == std::string::npos || (slash != std::string::npos && dot < slash)) return std::string();
+  std::string e = file.substr(dot + 1);
+  for(char& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+// The output formats (by extension) of meshes and layouts: those CGAL writes polygons to.
+void check_mesh_format(const std::string& file)
+{
+  const std::string e = extension_of(file);
+  if(e != "off" && e != "obj" && e != "ply")
+    throw Write_error(file, "unknown format (the extension must be .off, .obj or .ply)");
+}
+
+// Writes a mesh (or polygon soup) by extension, as CGAL::IO::write_polygon_mesh() and
+// write_polygon_soup() would (binary PLY), but to the writer's stream.
+template <class WriteOff, class WriteObj, class WritePly>
+void write_by_extension(const std::string& file, const WriteOff& off, const WriteObj& obj, const WritePly& ply)
+{
+  check_mesh_format(file);
+  const std::string e = extension_of(file);
+  qms_tools::write_file_atomically(file, [&](std::ostream& os) {
+    if(e == "ply") {
+      CGAL::IO::set_mode(os, CGAL::IO::BINARY);
+      return bool(ply(os));
+    }
+    CGAL::IO::set_mode(os, CGAL::IO::ASCII);
+    return bool(e == "off" ? off(os) : obj(os));
+  });
+}
+
+void write_mesh_file(const std::string& file, const Mesh& m)
+{
+  const auto np = CGAL::parameters::stream_precision(17);
+  write_by_extension(file, [&](std::ostream& os) { return CGAL::IO::write_OFF(os, m, np); },
+                     [&](std::ostream& os) { return CGAL::IO::write_OBJ(os, m, np); },
+                     [&](std::ostream& os) { return CGAL::IO::write_PLY(os, m, np); });
+}
 
 // Command-line arguments: positionals and --options with or without a value.
 struct Args
@@ -98,24 +194,6 @@ Args parse(int argc, char** argv, int first, const std::vector<std::string>& fla
   return a;
 }
 
-double parse_double(const std::string& s, const std::string& what)
-{
-  char* end = nullptr;
-  const double d = std::strtod(s.c_str(), &end);
-  if(s.empty() || *end != '\0' || !std::isfinite(d))
-    throw Usage_error(what + " must be a number, got '" + s + "'");
-  return d;
-}
-
-unsigned long parse_count(const std::string& s, const std::string& what)
-{
-  char* end = nullptr;
-  const unsigned long v = std::strtoul(s.c_str(), &end, 10);
-  if(s.empty() || *end != '\0' || s[0] == '-')
-    throw Usage_error(what + " must be a non-negative integer, got '" + s + "'");
-  return v;
-}
-
 void read_mesh(const std::string& file, Mesh& m, bool repair)
 {
   const QMS::Mesh_check c = QMS::read_quad_mesh(file, m, QMS::parameters::repair_polygon_soup(repair));
@@ -126,34 +204,11 @@ void read_mesh(const std::string& file, Mesh& m, bool repair)
 // Feature edges from the dihedral angle, or none.
 Mesh::Property_map<Mesh::Edge_index, bool> feature_map(Mesh& m, const Args& a)
 {
-  auto efm = m.add_property_map<Mesh::Edge_index, bool>("e:is_feature", false).first;
-  if(a.has("--feature-angle")) {
-    const double angle = parse_double(a.get("--feature-angle"), "--feature-angle");
-    if(angle <= 0 || angle >= 180) throw Usage_error("--feature-angle must lie in (0, 180)");
-    CGAL::Polygon_mesh_processing::detect_sharp_edges(m, angle, efm);
-  }
-  return efm;
-}
-
-Json histogram_json(const std::map<unsigned int, std::size_t>& h) { return Json::object_of(h); }
-
-Json stats_json(const QMS::Quad_mesh_statistics& s, bool with_features, long q_helices = -1)
-{
-  Json j = Json::object();
-  j.set("vertices", s.vertices).set("edges", s.edges).set("faces", s.faces)
-   .set("boundary_edges", s.boundary_edges).set("euler_characteristic", s.euler_characteristic)
-   .set("all_quads", s.all_quads).set("singular_vertices", s.singular_vertices)
-   .set("valence_histogram", histogram_json(s.valences.interior))
-   .set("boundary_valence_histogram", histogram_json(s.valences.boundary))
-   .set("base_complex_patches", s.base_complex.number_of_patches)
-   .set("separatrix_edges", s.base_complex.number_of_separatrix_edges)
-   .set("base_complex_vertices", s.base_complex.number_of_base_complex_vertices);
-  if(q_helices >= 0)
-    j.set("q_helices", q_helices);
-  if(with_features)
-    j.set("feature_edges", s.base_complex_with_features.number_of_feature_edges)
-     .set("base_complex_patches_with_features", s.base_complex_with_features.number_of_patches);
-  return j;
+  std::optional<double> angle;
+  if(a.has("--feature-angle"))
+    angle = parse_double(a.get("--feature-angle"), "--feature-angle");
+  qms_tools::check_feature_angle(angle, "--feature-angle");
+  return qms_tools::add_feature_map(m, angle);
 }
 
 std::string histogram_text(const std::map<unsigned int, std::size_t>& h)
@@ -187,10 +242,11 @@ void print_stats(std::ostream& os, const std::string& name, const QMS::Quad_mesh
 void write_json(const Json& j, const std::string& target)
 {
   if(target == "-") { j.write(std::cout); std::cout << "\n"; return; }
-  std::ofstream os(target);
-  if(!os) throw Input_error("cannot write '" + target + "'");
-  j.write(os);
-  os << "\n";
+  qms_tools::write_file_atomically(target, [&](std::ostream& os) {
+    j.write(os);
+    os << "\n";
+    return bool(os);
+  });
 }
 
 int cmd_stats(int argc, char** argv)
@@ -208,28 +264,19 @@ int cmd_stats(int argc, char** argv)
   if(!json_to_stdout)
     print_stats(std::cout, a.positional[0], s, with_features, nh);
   if(a.has("--helices")) {
-    std::ofstream os(a.get("--helices"));
-    if(!os) throw Input_error("cannot write '" + a.get("--helices") + "'");
-    os.precision(17);
-    QMS::write_q_helices_polylines(os, m, helices.helices);
+    qms_tools::write_file_atomically(a.get("--helices"), [&](std::ostream& os) {
+      os.precision(17);
+      QMS::write_q_helices_polylines(os, m, helices.helices);
+      return bool(os);
+    });
     if(!json_to_stdout) {
       std::cout << "  q-helices (pitch, turn length, length, winding number):\n";
       for(const auto& h : helices.helices)
         std::cout << "    " << h.pitch << " " << h.turn_length << " " << h.length << " " << h.winding_number << "\n";
     }
   }
-  if(a.has("--json")) {
-    Json j = stats_json(s, with_features, nh);
-    j.set("pitch_zero_loops", helices.pitch_zero_loops.size());
-    if(a.has("--helices")) {
-      Json list = Json::array();
-      for(const auto& h : helices.helices)
-        list.push(Json::object().set("pitch", h.pitch).set("turn_length", h.turn_length)
-                    .set("length", h.length).set("winding_number", h.winding_number));
-      j.set("helices", list);
-    }
-    write_json(j, a.get("--json"));
-  }
+  if(a.has("--json"))
+    write_json(qms_tools::stats_report_json(s, helices, with_features, a.has("--helices")), a.get("--json"));
   return 0;
 }
 
@@ -273,17 +320,21 @@ Layout_files write_base_complex(Mesh& m, Mesh::Property_map<Mesh::Edge_index, bo
   std::vector<std::vector<std::size_t> > polygons;
   r.layout = QMS::extract_base_complex_polygons(m, cut, pid, m.points(), points, polygons);
   m.remove_property_map(cut);
-  if(!out.empty() && !CGAL::IO::write_polygon_soup(out, points, polygons, CGAL::parameters::stream_precision(17)))
-    throw Input_error("cannot write '" + out + "'");
+  if(!out.empty()) {
+    const auto np = CGAL::parameters::stream_precision(17);
+    write_by_extension(out, [&](std::ostream& os) { return CGAL::IO::write_OFF(os, points, polygons, np); },
+                       [&](std::ostream& os) { return CGAL::IO::write_OBJ(os, points, polygons, np); },
+                       [&](std::ostream& os) { return CGAL::IO::write_PLY(os, points, polygons, np); });
+  }
   if(!patches_ply.empty()) {
     auto color = m.add_property_map<Mesh::Face_index, CGAL::IO::Color>("f:color").first;
     for(auto f : m.faces()) color[f] = patch_color(pid[f]);
     // Keep the PLY to what viewers read: positions and face colours.
     m.remove_property_map(sep);
     m.remove_property_map(pid);
-    std::ofstream os(patches_ply, std::ios::binary);
-    if(!os || !CGAL::IO::write_PLY(os, m, CGAL::parameters::stream_precision(17)))
-      throw Input_error("cannot write '" + patches_ply + "'");
+    qms_tools::write_file_atomically(patches_ply, [&](std::ostream& os) { // (ASCII PLY, as ever)
+      return CGAL::IO::write_PLY(os, m, CGAL::parameters::stream_precision(17));
+    });
     m.remove_property_map(color);
   } else {
     m.remove_property_map(sep);
@@ -296,6 +347,7 @@ int cmd_base_complex(int argc, char** argv)
 {
   const Args a = parse(argc, argv, 2, {"--repair"}, {"--patches", "--feature-angle"});
   if(a.positional.size() != 2) throw Usage_error("base-complex takes MESH and OUT");
+  check_mesh_format(a.positional[1]);
   Mesh m;
   read_mesh(a.positional[0], m, a.has("--repair"));
   auto efm = feature_map(m, a);
@@ -332,6 +384,8 @@ struct Progress_visitor : QMS::Base_complex_optimization_visitor_base
     std::cerr << "optimize: round in progress, " << searched << " helix searches (" << detected
               << " helices detected), " << last << " s\n";
   }
+  // The first SIGINT / SIGTERM (on_stop_signal()).
+  bool stop_requested() { return interrupted_by != 0; }
   void on_progress(const QMS::Base_complex_optimization_progress& p)
   {
     if(quiet || p.seconds - last < 0.5) return;
@@ -342,92 +396,44 @@ struct Progress_visitor : QMS::Base_complex_optimization_visitor_base
   }
 };
 
-struct Optimize_result
+using qms_tools::Optimize_result;
+
+// The options of `optimize` from the command line, by the table the Python module reads too.
+qms_tools::Optimize_options optimize_options(const Args& a)
 {
-  QMS::Base_complex_optimization_report report;
-  double hausdorff_relative = 0;
-  QMS::Scaled_jacobian_statistics jacobian;
-};
+  qms_tools::Optimize_options o;
+  for(const auto& spec : qms_tools::optimize_option_specs()) {
+    const std::string flag = std::string("--") + spec.name;
+    if(!a.has(flag)) continue;
+    qms_tools::Option_value v;
+    switch(spec.kind) {
+      case qms_tools::Option_kind::flag: v.flag = true; break;
+      case qms_tools::Option_kind::count: v.count = parse_count(a.get(flag), flag); break;
+      case qms_tools::Option_kind::number: v.number = parse_double(a.get(flag), flag); break;
+    }
+    spec.set(o, v);
+  }
+  qms_tools::check_optimize_options(o, [](const char* name) { return std::string("--") + name; });
+  return o;
+}
+
+// The option names `optimize` accepts: the table's, and the two that shape its output.
+void optimize_option_names(std::vector<std::string>& flags, std::vector<std::string>& valued)
+{
+  flags = {"--quiet"};
+  valued = {"--json"};
+  for(const auto& spec : qms_tools::optimize_option_specs())
+    (spec.kind == qms_tools::Option_kind::flag ? flags : valued).push_back(std::string("--") + spec.name);
+}
 
 Optimize_result optimize_mesh(Mesh& m, Mesh::Property_map<Mesh::Edge_index, bool> efm, const Args& a)
 {
   Progress_visitor visitor;
   visitor.quiet = a.has("--quiet");
-  const Mesh input = m;
-  const unsigned smoothing = unsigned(a.has("--smoothing-iterations")
-                                       ? parse_count(a.get("--smoothing-iterations"), "--smoothing-iterations") : 2);
-  const unsigned seed = unsigned(a.has("--seed") ? parse_count(a.get("--seed"), "--seed") : 0);
-  const std::size_t max_ops = a.has("--max-operations") ? parse_count(a.get("--max-operations"), "--max-operations")
-                                                       : (std::numeric_limits<std::size_t>::max)();
-  const double w = a.has("--face-loss-weight") ? parse_double(a.get("--face-loss-weight"), "--face-loss-weight") : 0.0;
-  const std::size_t min_faces = a.has("--min-faces") ? parse_count(a.get("--min-faces"), "--min-faces") : 0;
-  // --min-faces replaces the ratio (the library takes the larger of the two when both are given).
-  const double min_ratio = a.has("--min-faces") ? 0.0
-                         : a.has("--min-face-ratio") ? parse_double(a.get("--min-face-ratio"), "--min-face-ratio") : 0.7;
-  const double max_growth = a.has("--max-size-growth") ? parse_double(a.get("--max-size-growth"), "--max-size-growth") : 4.0;
-  const double max_hausdorff = a.has("--max-hausdorff") ? parse_double(a.get("--max-hausdorff"), "--max-hausdorff") : 0.01;
-  const unsigned starts = a.has("--starts") ? unsigned(parse_count(a.get("--starts"), "--starts")) : 1u;
-  if(starts == 0) throw Usage_error("--starts takes a positive number");
-  if(!(min_ratio >= 0 && min_ratio <= 1)) throw Usage_error("--min-face-ratio takes a number in [0, 1]");
-  if(!(max_growth > 0)) throw Usage_error("--max-size-growth takes a positive number");
-  if(!(max_hausdorff >= 0)) throw Usage_error("--max-hausdorff takes a number >= 0");
-  const unsigned threads = a.has("--threads") ? unsigned(parse_count(a.get("--threads"), "--threads"))
-                                              : (std::max)(1u, std::thread::hardware_concurrency());
-  if(threads == 0) throw Usage_error("--threads takes a positive number");
-  Optimize_result r;
-  r.report = QMS::optimize_base_complex(m,
-    QMS::parameters::edge_is_feature_map(efm,
-    QMS::parameters::allow_singularity_merges(a.has("--allow-singularity-merges"),
-    QMS::parameters::number_of_smoothing_iterations(smoothing,
-    QMS::parameters::maximum_number_of_operations(max_ops,
-    QMS::parameters::face_loss_weight(w,
-    QMS::parameters::minimum_number_of_faces(min_faces,
-    QMS::parameters::number_of_threads(threads,
-    QMS::parameters::coarsen_uniform_refinements(!a.has("--no-coarsening"),
-    QMS::parameters::respect_fidelity_bounds(!a.has("--unbounded"),
-    QMS::parameters::minimum_face_ratio(min_ratio,
-    QMS::parameters::maximum_size_growth(max_growth,
-    QMS::parameters::maximum_hausdorff_distance(max_hausdorff,
-    QMS::parameters::number_of_starts(starts,
-    CGAL::parameters::random_seed(seed).visitor(std::ref(visitor))))))))))))))));
-  r.hausdorff_relative = r.report.output_fidelity.hausdorff_relative;
-  r.jacobian = QMS::scaled_jacobian_statistics(m);
+  Optimize_result r = qms_tools::run_optimize(m, efm, optimize_options(a), visitor);
+  // The library says `visitor` when ours asked it to stop: here that is a signal.
+  if(r.report.stopped_by == "visitor") r.report.stopped_by = "interrupted";
   return r;
-}
-
-Json optimize_json(const Optimize_result& r, bool with_features)
-{
-  const auto& rep = r.report;
-  Json j = Json::object();
-  j.set("input", stats_json(rep.input, with_features, long(rep.input_q_helices)))
-   .set("output", stats_json(rep.output, with_features, long(rep.output_q_helices)))
-   .set("operations", rep.operations)
-   .set("reached_maximum_number_of_operations", rep.reached_maximum_number_of_operations)
-   .set("rounds", rep.rounds)
-   .set("candidates_evaluated", rep.candidates_evaluated)
-   .set("refinement_levels", rep.refinement_levels)
-   .set("seconds", rep.seconds)
-   .set("seconds_by_phase", Json::object().set("detection", rep.seconds_detection).set("search", rep.seconds_search)
-                              .set("evaluation", rep.seconds_evaluation).set("smoothing", rep.seconds_smoothing))
-   .set("hausdorff_relative", r.hausdorff_relative)
-   .set("min_scaled_jacobian", r.jacobian.minimum)
-   .set("mean_scaled_jacobian", r.jacobian.mean)
-   .set("inverted_quads", r.jacobian.inverted);
-  auto fidelity = [](const QMS::Quad_mesh_fidelity& f) {
-    return Json::object().set("folded_quads", f.folded_quads).set("size_growth_max", f.size_growth_max)
-                         .set("size_growth_p99", f.size_growth_p99).set("hausdorff_relative", f.hausdorff_relative);
-  };
-  j.set("fidelity", Json::object().set("input", fidelity(rep.input_fidelity)).set("output", fidelity(rep.output_fidelity)));
-  j.set("stopped_by", rep.stopped_by);
-  j.set("starts", std::size_t(rep.starts)).set("seed", std::size_t(rep.seed));
-  j.set("rejected_by", Json::object().set("folded_quads", rep.rejections[1]).set("size_growth", rep.rejections[2])
-                         .set("hausdorff_distance", rep.rejections[3]).set("minimum_face_ratio", rep.rejections[4])
-                         .set("lookahead_paths", rep.rejected_lookahead_paths));
-  Json traj = Json::array();
-  for(const auto& t : rep.trajectory)
-    traj.push(Json::object().set("operations", t.operations).set("faces", t.faces).set("patches", t.patches));
-  j.set("trajectory", traj);
-  return j;
 }
 
 void print_optimize(std::ostream& os, const Optimize_result& r)
@@ -453,25 +459,31 @@ void print_optimize(std::ostream& os, const Optimize_result& r)
 
 int cmd_optimize(int argc, char** argv)
 {
-  const Args a = parse(argc, argv, 2, {"--repair", "--allow-singularity-merges", "--quiet", "--no-coarsening", "--unbounded"},
-                       {"--json", "--feature-angle", "--smoothing-iterations", "--seed", "--max-operations",
-                        "--face-loss-weight", "--min-faces", "--threads", "--max-size-growth", "--max-hausdorff",
-                        "--min-face-ratio", "--starts"});
+  std::vector<std::string> flags, valued;
+  optimize_option_names(flags, valued);
+  const Args a = parse(argc, argv, 2, flags, valued);
   if(a.positional.size() != 2) throw Usage_error("optimize takes IN and OUT");
+  // The outputs' directories before a long run, not after it.
+  check_mesh_format(a.positional[1]);
+  qms_tools::check_target_directory(a.positional[1]);
+  if(a.has("--json") && a.get("--json") != "-") qms_tools::check_target_directory(a.get("--json"));
+  install_signal_handlers(on_stop_signal);
   Mesh m;
   read_mesh(a.positional[0], m, a.has("--repair"));
   auto efm = feature_map(m, a);
   const Optimize_result r = optimize_mesh(m, efm, a);
   m.remove_property_map(efm);
-  if(!CGAL::IO::write_polygon_mesh(a.positional[1], m, CGAL::parameters::stream_precision(17)))
-    throw Input_error("cannot write '" + a.positional[1] + "'");
+  if(interrupted_by != 0)
+    std::cerr << "optimize: " << (interrupted_by == SIGINT ? "SIGINT" : "SIGTERM")
+              << ", writing the best state so far (another signal ends at once, without writing)\n";
+  write_mesh_file(a.positional[1], m);
   if(a.get("--json") != "-") {
     std::cout << a.positional[0] << " -> " << a.positional[1] << "\n";
     print_optimize(std::cout, r);
   }
   if(a.has("--json"))
-    write_json(optimize_json(r, a.has("--feature-angle")), a.get("--json"));
-  return 0;
+    write_json(qms_tools::optimize_json(r, a.has("--feature-angle")), a.get("--json"));
+  return interrupted_by != 0 ? 128 + int(interrupted_by) : 0;
 }
 
 int cmd_demo(int argc, char** argv)
@@ -489,8 +501,7 @@ int cmd_demo(int argc, char** argv)
   const auto s = QMS::compute_quad_mesh_statistics(m);
   std::cout << "demo: 8x8-per-side cube, side band glued with a shift of 1 (Figure 1(b))\n";
   print_stats(std::cout, "generated mesh", s, false);
-  if(!CGAL::IO::write_polygon_mesh(prefix + ".off", m, CGAL::parameters::stream_precision(17)))
-    throw Input_error("cannot write '" + prefix + ".off'");
+  write_mesh_file(prefix + ".off", m);
   auto efm = m.add_property_map<Mesh::Edge_index, bool>("e:is_feature", false).first;
   write_base_complex(m, efm, prefix + "_base_complex.off", prefix + "_patches.ply");
   std::cout << "wrote " << prefix << ".off, " << prefix << "_base_complex.off, " << prefix << "_patches.ply\n\n";
@@ -504,8 +515,7 @@ int cmd_demo(int argc, char** argv)
   const Optimize_result r = optimize_mesh(m, efm, quiet);
   print_optimize(std::cout, r);
   const std::string out = dir + "/demo_cube_shift1_optimized";
-  if(!CGAL::IO::write_polygon_mesh(out + ".off", m, CGAL::parameters::stream_precision(17)))
-    throw Input_error("cannot write '" + out + ".off'");
+  write_mesh_file(out + ".off", m);
   write_base_complex(m, efm, out + "_base_complex.off", out + "_patches.ply");
   std::cout << "wrote " << out << ".off, " << out << "_base_complex.off, " << out << "_patches.ply\n";
   return 0;
@@ -516,6 +526,7 @@ int cmd_demo(int argc, char** argv)
 int main(int argc, char** argv)
 {
   try {
+    install_signal_handlers(on_exit_signal); // (optimize installs its own)
     if(argc < 2) throw Usage_error("missing command");
     const std::string cmd = argv[1];
     if(cmd == "stats") return cmd_stats(argc, argv);
@@ -533,6 +544,10 @@ int main(int argc, char** argv)
   } catch(const Input_error& e) {
     std::cerr << "quad_mesh_structure: " << e.what() << "\n";
     return 2;
+  } catch(const Write_error& e) { // (the last line on stderr names the file and the reason)
+    std::cout.flush();
+    std::cerr << "quad_mesh_structure: " << e.what() << "\n";
+    return 74; // EX_IOERR
   } catch(const std::exception& e) {
     std::cerr << "quad_mesh_structure: internal error: " << e.what() << "\n";
     return 70;
