@@ -45,10 +45,10 @@ exclude='^consumer_project$|_NOT_BUILT$'
 # test on botijo and 4 fertility operators; its whole runs, ThreadsDoNotChangeLongRuns, not).
 # The bounded whole runs of test_fidelity (FidelityBounds.*) and the subdivided botijo, whose
 # refused candidates are each executed, smoothed and checked, take minutes each as well.
-# The stop tests on dragon (23,157 quads: test_stop's stop between the operators of a round,
-# the CLI's signal and --time-limit runs) wait for a dragon round and finish the stopped run:
-# over a minute each under ASan (they run unsanitized in scripts/test.sh).
-slow=${SANITIZE_SLOW_TESTS-'^GPSearch\.(EveryStartOnFandisk|RandomStartsOnFertility)$|^(AllSharedMeshes|SharedAndGenerated)/Optimizer(OnSharedMesh|EveryOperator)\.|^OptimizerSharedMeshes\.(FertilityFullRun|FertilityBeatsThePapersPointOnBothAxes|DrillholeAlreadyOptimizedStaysWithin216Patches)$|^OptimizerDeterminism\.ThreadsDoNotChangeLongRuns$|^OptimizerFeatures\.|^OptimizerStrongGuarantee\.VisitorThrowRestoresMeshAndUserMap$|^FidelityBounds\.|^UniformRefinement\.SubdividedBotijoMatchesItsCoarseOptimization$|^OptimizerStop\.VisitorStopBetweenTheOperatorsOfARound$|^IntAndTerm/CommandLineStop\.|^CommandLineTimeLimit\.'}
+# test_stop's stop between the operators of a round runs dragon (23,157 quads) to its third
+# operator and checks the result's bounds: over a minute and a half under ASan (the CLI's
+# signal and --time-limit tests on dragon stay, at 40 s each).
+slow=${SANITIZE_SLOW_TESTS-'^GPSearch\.(EveryStartOnFandisk|RandomStartsOnFertility)$|^(AllSharedMeshes|SharedAndGenerated)/Optimizer(OnSharedMesh|EveryOperator)\.|^OptimizerSharedMeshes\.(FertilityFullRun|FertilityBeatsThePapersPointOnBothAxes|DrillholeAlreadyOptimizedStaysWithin216Patches)$|^OptimizerDeterminism\.ThreadsDoNotChangeLongRuns$|^OptimizerFeatures\.|^OptimizerStrongGuarantee\.VisitorThrowRestoresMeshAndUserMap$|^FidelityBounds\.|^UniformRefinement\.SubdividedBotijoMatchesItsCoarseOptimization$|^OptimizerStop\.VisitorStopBetweenTheOperatorsOfARound$'}
 [ -n "$slow" ] && exclude="$exclude|$slow"
 [ -n "${SANITIZE_CTEST_EXCLUDE:-}" ] && exclude="$exclude|$SANITIZE_CTEST_EXCLUDE"
 echo "sanitize: ctest -E '$exclude'"
