@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test suite under AddressSanitizer + UndefinedBehaviorSanitizer (issue 8): configures
-# build-asan with -fsanitize=address,undefined -fno-sanitize-recover=undefined -O1 -g (CGAL
-# assertions on: no NDEBUG), builds the CLI and every test_* target and runs them with ctest
+# build-asan with -fsanitize=address,undefined -fno-sanitize-recover=undefined -O1 -g1 (CGAL
+# assertions on: no NDEBUG; -g1 keeps the line tables the reports need, with less to compile),
+# builds the CLI and every test_* target and runs them with ctest
 # (not the Python module: an ASan runtime cannot be loaded into an unsanitized python3).
 # Any sanitizer report fails the run.
 #   SANITIZE_JOBS=1 bash scripts/sanitize.sh          # build/test parallelism (default nproc)
@@ -17,7 +18,7 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 build=${SANITIZE_BUILD_DIR:-build-asan}
 jobs=${SANITIZE_JOBS:-$(nproc)}
-flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -O1 -g"
+flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -O1 -g1"
 start=$(date +%s)
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=None -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
@@ -44,8 +45,9 @@ exclude='^consumer_project$|_NOT_BUILT$'
 # run keeps the optimizer's cubes, budget, strong-guarantee and determinism tests (the thread
 # test on botijo and 4 fertility operators; its whole runs, ThreadsDoNotChangeLongRuns, not).
 # The bounded whole runs of test_fidelity (FidelityBounds.*) and the subdivided botijo, whose
-# refused candidates are each executed, smoothed and checked, take minutes each as well.
-slow=${SANITIZE_SLOW_TESTS-'^GPSearch\.(EveryStartOnFandisk|RandomStartsOnFertility)$|^(AllSharedMeshes|SharedAndGenerated)/Optimizer(OnSharedMesh|EveryOperator)\.|^OptimizerSharedMeshes\.(FertilityFullRun|FertilityBeatsThePapersPointOnBothAxes|DrillholeAlreadyOptimizedStaysWithin216Patches)$|^OptimizerDeterminism\.ThreadsDoNotChangeLongRuns$|^OptimizerFeatures\.|^OptimizerStrongGuarantee\.VisitorThrowRestoresMeshAndUserMap$|^FidelityBounds\.|^UniformRefinement\.SubdividedBotijoMatchesItsCoarseOptimization$'}
+# refused candidates are each executed, smoothed and checked, take minutes each as well; so
+# do the shifted cubes of 10 quads per edge and more (their look-ahead), n = 6 and 8 stay.
+slow=${SANITIZE_SLOW_TESTS-'^GPSearch\.(EveryStartOnFandisk|RandomStartsOnFertility)$|^(AllSharedMeshes|SharedAndGenerated)/Optimizer(OnSharedMesh|EveryOperator)\.|^OptimizerSharedMeshes\.(FertilityFullRun|FertilityBeatsThePapersPointOnBothAxes|DrillholeAlreadyOptimizedStaysWithin216Patches)$|^OptimizerDeterminism\.ThreadsDoNotChangeLongRuns$|^OptimizerFeatures\.|^OptimizerStrongGuarantee\.VisitorThrowRestoresMeshAndUserMap$|^FidelityBounds\.|^UniformRefinement\.SubdividedBotijoMatchesItsCoarseOptimization$|^BandShifts/OptimizerShiftedCube\..*/n(1[0-9]|20)shift'}
 [ -n "$slow" ] && exclude="$exclude|$slow"
 [ -n "${SANITIZE_CTEST_EXCLUDE:-}" ] && exclude="$exclude|$SANITIZE_CTEST_EXCLUDE"
 echo "sanitize: ctest -E '$exclude'"

@@ -67,9 +67,7 @@ const char* usage_text =
   "usage:\n"
   "  quad_mesh_structure stats MESH [--json FILE|-] [--helices FILE] [--feature-angle DEG] [--repair]\n"
   "  quad_mesh_structure base-complex MESH OUT [--patches OUT.ply] [--feature-angle DEG] [--repair]\n"
-  "  quad_mesh_structure optimize IN OUT [--json FILE|-] [--feature-angle DEG] [--allow-singularity-merges]\n"
-  "                     [--smoothing-iterations N] [--seed N] [--max-operations N] [--face-loss-weight W]\n"
-  "                     [--min-faces N] [--threads N] [--no-coarsening] [--time-limit SECONDS] [--quiet]\n"
+  "  quad_mesh_structure optimize IN OUT [--json FILE|-] [--quiet] [OPTIONS, listed below]\n"
   "  quad_mesh_structure demo [--output-dir DIR]\n"
   "MESH: an all-quad OFF, OBJ or PLY file. --repair orients flipped faces and drops isolated\n"
   "vertices instead of rejecting the file. --feature-angle marks edges whose dihedral angle\n"
@@ -85,6 +83,21 @@ const char* usage_text =
   "a second one ends at once without writing. Files are written to a temporary file in the\n"
   "target's directory and renamed over the target when complete, so OUT may be IN; on a\n"
   "write failure the target is left as it was and the exit code is 74.\n";
+
+// The usage: the text above, then optimize's options from the table the Python module reads,
+// so that the list cannot fall behind the options.
+std::string usage()
+{
+  std::string u = usage_text;
+  u += "optimize's options:\n";
+  for(const auto& spec : qms_tools::optimize_option_specs()) {
+    std::string name = std::string("  --") + spec.name + (spec.kind == qms_tools::Option_kind::flag ? "" : " X");
+    if(name.size() < 28) name.resize(28, ' ');
+    else name += " ";
+    u += name + spec.help + "\n";
+  }
+  return u;
+}
 
 // The first SIGINT / SIGTERM of optimize: the visitor asks the optimizer to stop. Only this
 // flag is touched in the handler (async-signal-safe).
@@ -533,10 +546,10 @@ int main(int argc, char** argv)
     if(cmd == "base-complex") return cmd_base_complex(argc, argv);
     if(cmd == "demo") return cmd_demo(argc, argv);
     if(cmd == "optimize") return cmd_optimize(argc, argv);
-    if(cmd == "-h" || cmd == "--help" || cmd == "help") { std::cout << usage_text; return 0; }
+    if(cmd == "-h" || cmd == "--help" || cmd == "help") { std::cout << usage(); return 0; }
     throw Usage_error("unknown command '" + cmd + "'");
   } catch(const Usage_error& e) {
-    std::cerr << "quad_mesh_structure: " << e.what() << "\n" << usage_text;
+    std::cerr << "quad_mesh_structure: " << e.what() << "\n" << usage();
     return 64;
   } catch(const QMS::Invalid_quad_mesh& e) {
     std::cerr << "quad_mesh_structure: " << e.what() << "\n";

@@ -335,6 +335,19 @@ TEST(CommandLine, StatsJsonAgreesWithTheReferenceTable)
   }
 }
 
+// The help lists every option optimize accepts (it is made from the option table; a
+// hand-written list had fallen behind the bounds, --starts and --time-limit).
+TEST(CommandLine, HelpListsEveryOptimizeOption)
+{
+  std::string out;
+  ASSERT_EQ(run("--help", &out), 0);
+  for(const char* option : {"--json", "--quiet", "--feature-angle", "--allow-singularity-merges", "--smoothing-iterations",
+                            "--seed", "--max-operations", "--face-loss-weight", "--min-faces", "--threads",
+                            "--no-coarsening", "--unbounded", "--max-size-growth", "--max-hausdorff",
+                            "--min-face-ratio", "--starts", "--time-limit"})
+    EXPECT_NE(out.find(option), std::string::npos) << option << " is missing from:\n" << out;
+}
+
 TEST(CommandLine, BadInputGivesOneClearLineAndNonZeroExit)
 {
   const std::string tri = write_file("cli_triangle.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");

@@ -157,6 +157,13 @@ TEST_P(Corpus, ReaderGivesTheSameOutcomeWithRepair)
     EXPECT_EQ(QMS::to_string(c.defect), e) << c.message;
     EXPECT_EQ(m.number_of_faces(), 0u);
   }
+  // CGAL's own named parameter is the same one: a user passing it is not ignored.
+  Mesh same;
+  const QMS::Mesh_check cgal = QMS::read_quad_mesh(corpus_dir() + "/" + r.file, same,
+                                                   CGAL::parameters::repair_polygon_soup(true));
+  EXPECT_EQ(bool(cgal), bool(c));
+  EXPECT_EQ(cgal.defect, c.defect);
+  EXPECT_EQ(same.number_of_faces(), m.number_of_faces());
 }
 
 #ifdef QMS_CLI_PATH

@@ -11,7 +11,7 @@
 #include <CGAL/Quad_mesh_structure/quad_mesh_fidelity.h>
 #include <CGAL/Quad_mesh_structure/quad_mesh_quality.h>
 #include <CGAL/Quad_mesh_structure/quad_mesh_statistics.h>
-#include <CGAL/Quad_mesh_structure/read_quad_mesh.h>
+#include <CGAL/Quad_mesh_structure/check_quad_mesh.h>
 #include <CGAL/Quad_mesh_structure/remove_q_helix.h>
 #include <CGAL/Quad_mesh_structure/tangential_smoothing.h>
 #include <CGAL/Quad_mesh_structure/internal/fidelity_monitor.h>
@@ -166,81 +166,51 @@ public:
     std::shared_ptr<Mesh> child; // the state after `op` (kept for the look-ahead only)
   };
 
+  // The search's settings. Each was chosen by measurements over seeds (what each default won
+  // against, with the figures and commits, is in doc/performance_history.md, "The optimizer's
+  // settings"); the comments say what each one trades.
   struct Settings
   {
     bool allow_merges = false;
     double face_weight = 0.;
     std::uint32_t seed = 0;
+    // New correction columns searched per helix; a changed helix (one continuing a helix the
+    // last operator changed) keeps its predecessor's still valid corrections and gets fewer
+    // new ones: half the search time, within the spread over seeds.
     std::size_t columns_per_helix = 6;
-    // A changed helix (one continuing a helix the last operator changed) keeps the still
-    // valid corrections of its predecessor and is searched with this many new columns.
-    // Measured on fertility, best point at >= 2387 quads, mean over seeds 1-5: 6 columns
-    // afresh 605 patches, 2 new columns 572 (both with BGL's heap Dijkstra), 622 with the
-    // bucket queue (other ties); the spread over seeds (437..742) exceeds these differences,
-    // the search time halves.
     std::size_t changed_helix_columns = 2;
     std::size_t improving_helices_per_round = 10; // helices with an improving correction to compare
     std::size_t helices_per_round = 120;         // helices searched at most per round (cost bound)
-    // Deep and narrow: the shifted cubes (n <= 20, every shift) leave a local minimum through
-    // up to ten worse or equal states, which depth 4 missed for 10 of 36 of them; the node
-    // budget, which bounds the cost, is unchanged.
+    // The look-ahead, when nothing improves: deep and narrow, for local minima that only
+    // chains of lossless operators through worse or equal states leave (the shifted cubes);
+    // the node budget bounds its cost. Not on large inputs (the input's size decides), where
+    // it found nothing and took a large share of the time.
     std::size_t lookahead_depth = 10;
     std::size_t lookahead_nodes = 40;
-    // No look-ahead on larger inputs: it found nothing on any shared mesh (seeds 0 and 1;
-    // fertility seeds 0-4 with and without a quad bound: the same results without it; the
-    // generated cubes need it), and on dragon (23157 quads) its 40 nodes took 22.8 s of
-    // 70.7 s. The input's size decides, not the current one: dragon, once below 10,000
-    // quads (it ends at 4043), spent 30 % of its time in a final look-ahead that found
-    // nothing.
     std::size_t lookahead_below_faces = 10000;
-    // Columns are closed preferring fewer collapses (cost 2, see
-    // GP_operator_finder::set_collapse_cost()) and by the paper's shortest cycle (cost 0).
-    // Measured on fertility at 974b7a2 (seed 0): the union reaches 2397 quads / 485 patches at
-    // >= 2387 quads, cost 2 alone 2408 / 525, cost 0 alone (without the pool) 2396 / 679.
+    // Columns are closed twice, preferring fewer collapses (cost 2, see
+    // GP_operator_finder::set_collapse_cost()) and by the paper's shortest cycle (cost 0):
+    // the union of both finds better operators than either; the second closing only in
+    // rounds where the first found nothing improving (the same results, less time).
     double collapse_cost = 2;
     double second_collapse_cost = 0; // < 0: no second search
-    // The second closing only in rounds where nothing improves (the first closings of all
-    // helices found nothing). Measured on fertility, mean over seeds 0-4: both closings always
-    // 1583 quads / 233 patches (618 patches at >= 2387 quads) in 5.3 s, the second never
-    // 1502 / 215 (612) in 3.0 s, only when stuck the same figures in 3.4 s; the duck ends at
-    // 186 / 186 both ways (63 / 57 with both closings always, seed 0).
     bool second_closing_when_stuck = true;
     // Restarts of one closing (GP_operator_finder::set_maximum_number_of_searches(); the
-    // finder's default is 64). Fertility, seeds 0-4, both with and without a quad bound: the
-    // same results with 16 as with 64 (8 changes them); on the 92,628-quad dragon the closings
-    // that need more than 16 searches did 10 % of the search work.
+    // finder's default is 64): 16 gives the same results at less cost, 8 changes them.
     std::size_t searches_per_closing = 16;
     std::size_t minimum_faces = 0;
     // Meshes with at least this many faces apply several disjoint operators per round
-    // (apply_disjoint()). Below, one per round: on fertility (3357 quads) several per round
-    // lost quality (helper's measurement on the earlier optimizer: best patch count at
-    // >= 2387 quads 708 -> 742..884), while dragon (23157) needs it to finish.
+    // (apply_disjoint()) and search at most `large_mesh_helices_per_round` new or changed
+    // helices per round: large meshes need it to finish, smaller ones lose quality with it.
     std::size_t several_operators_from_faces = 10000;
-    // On those meshes, at most this many new or changed helices are searched per round.
-    // Measured on dragon (23157 quads, 1079 helices): 120 -> 5380 quads / 1985 patches in
-    // 168 s, 40 -> 5041 / 1947 in 75 s, 20 -> 4521 / 1779 in 68 s, 10 -> 4184 / 1606 in 74 s.
     std::size_t large_mesh_helices_per_round = 10;
-    // Inputs with at least this many faces are searched goal-directed
-    // (GP_operator_finder::set_goal_directed()) throughout. Dragon (23157 quads), seeds 0-2:
-    // 4366 / 1732, 4901 / 1901, 4871 / 1969 (quads / patches) against 4043 / 1523,
-    // 4962 / 1964, 5092 / 1994 with Dijkstra, and 302 M vertices reached instead of 526 M
-    // (seed 0); switching back to Dijkstra once below 10,000 quads ended at 1911, 2018, 2010
-    // patches. Fertility (3357) reaches as many vertices with it, is 25 % slower for the face
-    // search, and got worse over seeds 0-4 at >= 2387 quads (mean 713 patches against 612).
-    //
-    // Replaced by the bidirectional closings (below) on every input: on dragon they ended at
-    // 1697, 1656, 1767 patches (4655, 4414, 4673 quads; seeds 0-2) against the goal-directed
-    // search's 1732, 1901, 1969, and searched 8.7 s instead of 12.2 s (seed 0, 2 threads).
+    // Inputs with at least this many faces would be searched goal-directed
+    // (GP_operator_finder::set_goal_directed()); the bidirectional closings replaced that on
+    // every input (better and faster), so it is off.
     std::size_t goal_directed_from_faces = (std::numeric_limits<std::size_t>::max)();
     bool goal_directed = false; // set from the input's size
     // Closings search from both ends (GP_operator_finder::set_bidirectional()): the same
-    // costs, other ties. Fertility reached 19.7 M state-graph vertices instead of 39.8 M
-    // (seed 0), dragon 159 M instead of 298 M with the goal-directed search. Fertility,
-    // seeds 0-4: 160, 135, 212, 171, 216 patches at the end (mean 179) against 211, 249, 222,
-    // 183, 212 (mean 215); at >= 2387 quads, seeds 0-9: mean 633 against 642. Searches
-    // whose source is their goal (cycles) too: fertility took 1.29-1.32 s instead of
-    // 1.41-1.48 s with them one-way (the same output), dragon 12.6 and 14.2 s instead of 17.2
-    // and 23.9 s, ending at 1738, 1706, 1932 patches (seeds 0-2) instead of 1697, 1656, 1767.
+    // costs, about half the state-graph vertices reached.
     bool bidirectional = true;
     // Candidates are counted incrementally (internal/patch_count.h): only the separatrix
     // lines through the vertices a trial changed and the patches around changed cuts are

@@ -19,7 +19,6 @@ enum edge_is_feature_t { edge_is_feature };
 enum allow_singularity_merges_t { allow_singularity_merges };
 enum maximum_number_of_operations_t { maximum_number_of_operations };
 enum number_of_smoothing_iterations_t { number_of_smoothing_iterations };
-enum repair_polygon_soup_t { repair_polygon_soup };
 enum edge_is_frozen_t { edge_is_frozen };
 enum face_loss_weight_t { face_loss_weight };
 enum minimum_number_of_faces_t { minimum_number_of_faces };
@@ -78,9 +77,11 @@ CGAL_QMS_NAMED_PARAMETER(maximum_number_of_operations_t, maximum_number_of_opera
 /// step 3 of the paper). Default: `2`.
 CGAL_QMS_NAMED_PARAMETER(number_of_smoothing_iterations_t, number_of_smoothing_iterations)
 /// \ingroup PkgQuadMeshStructureNamedParameters
-/// `bool`: whether `read_quad_mesh()` may orient an inconsistently oriented polygon soup and
-/// drop isolated points instead of reporting them. Default: `false`.
-CGAL_QMS_NAMED_PARAMETER(repair_polygon_soup_t, repair_polygon_soup)
+/// CGAL's own `CGAL::parameters::repair_polygon_soup` (`bool`), so that either spelling
+/// reaches `read_quad_mesh()`: whether it may orient an inconsistently oriented polygon soup and
+/// drop isolated points instead of reporting them. Default here: `false` (a defect is
+/// reported, not repaired silently; CGAL's readers default to `true`).
+using CGAL::parameters::repair_polygon_soup;
 /// \ingroup PkgQuadMeshStructureNamedParameters
 /// A property map with key type `edge_descriptor` and value type `bool`: `true` for edges
 /// that no atomic operation of a GP-operator may shift or collapse. Default: no frozen edge.
