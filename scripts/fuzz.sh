@@ -45,24 +45,40 @@ fi
 
 targets=${FUZZ_TARGETS:-$(cd test/fuzz && ls fuzz_*.cpp | sed 's/\.cpp$//')}
 status=0
+# The targets are built at once and then run at once: a libFuzzer run takes one core, and CI
+# has two (it waited for each build and run in turn before).
+start=$(date +%s)
+pids=()
 for t in $targets; do
   echo "fuzz: building $t"
-  start=$(date +%s)
-  "$cxx" "${common[@]}" "${san[@]}" "test/fuzz/$t.cpp" -o "$build/$t" -lgmp -lmpfr
-  echo "fuzz: built $t in $(( $(date +%s) - start )) s; running for $seconds s"
-  work="$build/corpus/$t"
+  "$cxx" "${common[@]}" "${san[@]}" "test/fuzz/$t.cpp" -o "$build/$t" -lgmp -lmpfr &
+  pids+=($!)
+done
+for p in "${pids[@]}"; do wait "$p" || { echo "fuzz: a build failed" >&2; exit 1; }; done
+echo "fuzz: built $targets in $(( $(date +%s) - start )) s; running each for $seconds s"
+run_one() {
+  local t=$1 work="$build/corpus/$1" dict=()
   mkdir -p "$work"
   [ -d "test/fuzz/corpus/$t" ] && cp -n test/fuzz/corpus/$t/* "$work/" 2>/dev/null || true
-  dict=()
   [ -f "test/fuzz/$t.dict" ] && dict=(-dict="test/fuzz/$t.dict")
   # rss/malloc limits make an over-allocation a reported failure; -timeout a hang.
-  set +e
   TMPDIR="$build" ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
     "$build/$t" -max_total_time="$seconds" -rss_limit_mb=2048 -malloc_limit_mb=1024 -timeout=20 \
     -max_len=8192 -print_final_stats=1 -artifact_prefix="$build/artifacts/$t-" "${dict[@]}" \
     "$work" > "$build/$t.log" 2>&1
+}
+pids=()
+for t in $targets; do
+  run_one "$t" &
+  pids+=($!)
+done
+i=0
+for t in $targets; do
+  set +e
+  wait "${pids[$i]}"
   rc=$?
   set -e
+  i=$((i + 1))
   grep -E "^#[0-9]+.*(INITED|DONE)|^stat::|ERROR|invariant|SUMMARY|Test unit written" "$build/$t.log" || true
   if [ "$rc" -ne 0 ]; then
     echo "fuzz: $t FAILED (exit $rc); see $build/$t.log and $build/artifacts/" >&2
