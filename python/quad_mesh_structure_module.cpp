@@ -198,19 +198,27 @@ py::object stats(py::handle V, py::handle F, py::handle feature_angle)
   return json_to_python(j);
 }
 
-py::array_t<std::int64_t> base_complex(py::handle V, py::handle F, py::handle feature_angle)
+// The base complex of the mesh (V, F), computed without the GIL; `use(m, efm, sep, pid)`
+// reads it (features, separatrices, patch ids).
+template <class Use>
+void with_base_complex(py::handle V, py::handle F, py::handle feature_angle, const Use& use)
 {
   const auto angle = feature_angle_from(feature_angle);
   Mesh m = mesh_from(V, F);
+  py::gil_scoped_release nogil;
+  auto efm = qms_tools::add_feature_map(m, angle);
+  auto sep = m.add_property_map<Mesh::Edge_index, bool>("e:is_separatrix", false).first;
+  auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:patch_id", 0).first;
+  QMS::compute_base_complex(m, sep, pid, QMS::parameters::edge_is_feature_map(efm));
+  use(m, efm, sep, pid);
+}
+
+py::array_t<std::int64_t> base_complex(py::handle V, py::handle F, py::handle feature_angle)
+{
   std::vector<std::int64_t> ids;
-  {
-    py::gil_scoped_release nogil;
-    auto efm = qms_tools::add_feature_map(m, angle);
-    auto sep = m.add_property_map<Mesh::Edge_index, bool>("e:is_separatrix", false).first;
-    auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:patch_id", 0).first;
-    QMS::compute_base_complex(m, sep, pid, QMS::parameters::edge_is_feature_map(efm));
+  with_base_complex(V, F, feature_angle, [&](const Mesh& m, const auto&, const auto&, const auto& pid) {
     for(auto f : m.faces()) ids.push_back(std::int64_t(pid[f])); // face f is row f of F
-  }
+  });
   py::array_t<std::int64_t> out(py::ssize_t(ids.size()));
   std::copy(ids.begin(), ids.end(), out.mutable_data());
   return out;
@@ -218,21 +226,14 @@ py::array_t<std::int64_t> base_complex(py::handle V, py::handle F, py::handle fe
 
 py::array_t<std::int64_t> separatrix_edges(py::handle V, py::handle F, py::handle feature_angle)
 {
-  const auto angle = feature_angle_from(feature_angle);
-  Mesh m = mesh_from(V, F);
   std::vector<std::int64_t> ends;
-  {
-    py::gil_scoped_release nogil;
-    auto efm = qms_tools::add_feature_map(m, angle);
-    auto sep = m.add_property_map<Mesh::Edge_index, bool>("e:is_separatrix", false).first;
-    auto pid = m.add_property_map<Mesh::Face_index, std::size_t>("f:patch_id", 0).first;
-    QMS::compute_base_complex(m, sep, pid, QMS::parameters::edge_is_feature_map(efm));
+  with_base_complex(V, F, feature_angle, [&](const Mesh& m, const auto& efm, const auto& sep, const auto&) {
     for(auto e : m.edges())
       if(sep[e] || efm[e]) {
         ends.push_back(std::int64_t(std::size_t(m.vertex(e, 0))));
         ends.push_back(std::int64_t(std::size_t(m.vertex(e, 1))));
       }
-  }
+  });
   py::array_t<std::int64_t> out({py::ssize_t(ends.size() / 2), py::ssize_t(2)});
   std::copy(ends.begin(), ends.end(), out.mutable_data());
   return out;
