@@ -47,7 +47,7 @@ exclude='^consumer_project$|_NOT_BUILT$'
 # The bounded whole runs of test_fidelity (FidelityBounds.*) and the subdivided botijo, whose
 # refused candidates are each executed, smoothed and checked, take minutes each as well; so
 # do the shifted cubes of 10 quads per edge and more (their look-ahead), n = 6 and 8 stay.
-# test_stop's stop between the operators of a round runs dragon (23,157 quads) to its third
+# the optimizer stop tests' stop between the operators of a round runs dragon (23,157 quads) to its third
 # operator and checks the result's bounds: over a minute and a half under ASan (the CLI's
 # signal and --time-limit tests on dragon stay, at 40 s each).
 slow=${SANITIZE_SLOW_TESTS-'^GPSearch\.(EveryStartOnFandisk|RandomStartsOnFertility)$|^(AllSharedMeshes|SharedAndGenerated)/Optimizer(OnSharedMesh|EveryOperator)\.|^OptimizerSharedMeshes\.(FertilityFullRun|FertilityBeatsThePapersPointOnBothAxes|DrillholeAlreadyOptimizedStaysWithin216Patches)$|^OptimizerDeterminism\.ThreadsDoNotChangeLongRuns$|^OptimizerFeatures\.|^OptimizerStrongGuarantee\.VisitorThrowRestoresMeshAndUserMap$|^FidelityBounds\.|^UniformRefinement\.SubdividedBotijoMatchesItsCoarseOptimization$|^BandShifts/OptimizerShiftedCube\..*/n(1[0-9]|20)shift|^OptimizerStop\.VisitorStopBetweenTheOperatorsOfARound$'}

@@ -1239,3 +1239,6 @@ TEST(UniformRefinement, OpenSubdividedCubeKeepsItsBoundary)
   std::cout << "  open cube: " << rc.input.base_complex.number_of_patches << " -> "
             << rc.output.base_complex.number_of_patches << " patches, subdivided alike\n";
 }
+
+// Stopping a run: the visitor's stop_requested() and time_limit (in this translation unit).
+#include "optimizer_stop_tests.h"

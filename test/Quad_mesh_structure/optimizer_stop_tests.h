@@ -2,6 +2,8 @@
 // parameter end a run at an operator boundary with the best state so far, finished as usual:
 // a valid all-quad mesh within the fidelity bounds, with the stop reason in the report. Both
 // with one start and with several (number_of_starts).
+// Included by test_optimizer.cpp: one translation unit for the optimizer's tests, since each
+// instantiation of the optimizer costs minutes of compilation under the sanitizers.
 #include "qms_test_support.h"
 
 #include <CGAL/Quad_mesh_structure/Base_complex_optimization_visitor_base.h>
