@@ -362,8 +362,7 @@ Quad_mesh_fidelity compute_quad_mesh_fidelity(const Fidelity_reference<Point>& r
   if(tris.empty() || !(reference.diagonal() > 0)) return r;
   internal::Distance_tree tree(tris.begin(), tris.end());
   tree.accelerate_distance_queries();
-  internal::Distance_tree reference_tree(reference.triangles().begin(), reference.triangles().end());
-  reference_tree.accelerate_distance_queries();
+  const internal::Distance_tree& reference_tree = reference.tree(); // (built with its search tree: read-only here)
   const double h = 0.5 * spacing * reference.diagonal(); // (the largest distance is found to within h)
   double forward = 0;
   std::thread other;
