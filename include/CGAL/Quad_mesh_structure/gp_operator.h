@@ -105,6 +105,16 @@ namespace internal {
 template <class FaceGraph, class NamedParameters>
 using Gp_vpm = typename CGAL::GetVertexPointMap<FaceGraph, NamedParameters>::type;
 
+// The public result of an executor's run.
+inline GP_execution_result execution_result(const Gp_walk_result& w)
+{
+  GP_execution_result r;
+  r.status = w.status;
+  r.failed_step = w.failed_step;
+  if(w.ok()) r.removed_faces = w.removed_faces;
+  return r;
+}
+
 } // namespace internal
 
 /// \ingroup PkgQuadMeshStructureGPOperatorsRef
@@ -341,14 +351,8 @@ public:
   template <class Steps>
   GP_execution_result trial(const Steps& steps, long predicted, bool check_invariants)
   {
-    const internal::Gp_walk_result r = m_executor->run(steps, predicted, check_invariants);
-    GP_execution_result out;
-    out.status = r.status;
-    out.failed_step = r.failed_step;
-    if(r.ok()) {
-      out.removed_faces = r.removed_faces;
-      m_glued = m_executor->glued_edges();
-    }
+    const GP_execution_result out = internal::execution_result(m_executor->run(steps, predicted, check_invariants));
+    if(out) m_glued = m_executor->glued_edges();
     return out;
   }
   /// Internal: whether the pending successful trial disconnected `x` (a halfedge, vertex or
@@ -557,6 +561,41 @@ void commit_keeping_features(FaceGraph& g, Executor& executor, EdgeIsFeatureMap 
   for(const auto& u : updates) put(is_feature, u.first, u.second);
 }
 
+// Undo-logged trial executions without a search: a finder's flags and executor without its
+// graph's transitions and search records, which are most of the cost of building a finder.
+// execute_gp_operator() is one trial and its commit.
+template <class FaceGraph, class VertexPointMap>
+class Gp_trial_executor
+{
+  typedef Gp_context<FaceGraph, VertexPointMap> Context;
+  typedef Gp_executor<FaceGraph, VertexPointMap> Executor;
+
+public:
+  template <class NamedParameters>
+  Gp_trial_executor(FaceGraph& g, VertexPointMap vpm, const NamedParameters& np)
+    : context_(g, vpm, np, false), executor_(context_) {}
+  Gp_trial_executor(const Gp_trial_executor&) = delete; // the executor refers to the context
+
+  // Runs `steps` on the mesh: on failure it is as before, on success it stays modified until
+  // commit() or rollback().
+  template <class Steps>
+  GP_execution_result trial(const Steps& steps, long predicted, bool check_invariants)
+  {
+    return execution_result(executor_.run(steps, predicted, check_invariants));
+  }
+  template <class Element>
+  bool removed_by_trial(Element x) const { return executor_.removed_by_run(x); }
+  const Executor& last_trial() const { return executor_; }
+  void rollback() { executor_.rollback(); }
+  // Keeps the pending successful trial; glued edges keep either half's feature flag.
+  template <class EdgeIsFeatureMap>
+  void commit(FaceGraph& g, EdgeIsFeatureMap is_feature) { commit_keeping_features(g, executor_, is_feature); }
+
+private:
+  Context context_;
+  Executor executor_;
+};
+
 } // namespace internal
 
 /// \ingroup PkgQuadMeshStructureGPOperatorsRef
@@ -576,20 +615,15 @@ GP_execution_result execute_gp_operator(FaceGraph& g, const GP_operator<FaceGrap
 {
   // Execution needs no search state: only the flags and the undo-logged executor.
   typedef internal::Gp_vpm<FaceGraph, NamedParameters> VPM;
-  internal::Gp_context<FaceGraph, VPM> context(
+  internal::Gp_trial_executor<FaceGraph, VPM> executor(
     g, CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_point),
                                           get_property_map(CGAL::vertex_point, g)),
-    np, false);
-  internal::Gp_executor<FaceGraph, VPM> executor(context);
-  const internal::Gp_walk_result w = executor.run(op.steps, long(op.predicted_removed_faces), true);
-  GP_execution_result r;
-  r.status = w.status;
-  r.failed_step = w.failed_step;
-  if(!w.ok()) return r;
-  r.removed_faces = w.removed_faces;
-  internal::commit_keeping_features(g, executor, CGAL::parameters::choose_parameter(
-    CGAL::parameters::get_parameter(np, internal_np::edge_is_feature),
-    CGAL::Constant_property_map<typename boost::graph_traits<FaceGraph>::edge_descriptor, bool>(false)));
+    np);
+  const GP_execution_result r = executor.trial(op.steps, long(op.predicted_removed_faces), true);
+  if(r)
+    executor.commit(g, CGAL::parameters::choose_parameter(
+      CGAL::parameters::get_parameter(np, internal_np::edge_is_feature),
+      CGAL::Constant_property_map<typename boost::graph_traits<FaceGraph>::edge_descriptor, bool>(false)));
   return r;
 }
 

@@ -30,6 +30,9 @@ enum maximum_hausdorff_distance_t { maximum_hausdorff_distance };
 enum minimum_face_ratio_t { minimum_face_ratio };
 enum number_of_starts_t { number_of_starts };
 enum time_limit_t { time_limit };
+enum candidate_score_t { candidate_score };
+enum acceptance_filter_t { acceptance_filter };
+enum stop_policy_t { stop_policy };
 } // namespace internal_np
 
 /// \ingroup PkgQuadMeshStructureNamedParameters
@@ -137,6 +140,19 @@ CGAL_QMS_NAMED_PARAMETER(number_of_starts_t, number_of_starts)
 /// (refined back, smoothed, checked whole), and `Base_complex_optimization_report::stopped_by`
 /// says `time_limit`. The finishing steps run after it. Default: no limit.
 CGAL_QMS_NAMED_PARAMETER(time_limit_t, time_limit)
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// A model of `BaseComplexOptimizationScore`: how `optimize_base_complex()` ranks candidate
+/// operators and which ones are worth applying. Default: `Patch_gain_score` with the
+/// `face_loss_weight` given.
+CGAL_QMS_NAMED_PARAMETER(candidate_score_t, candidate_score)
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// A model of `BaseComplexOptimizationFilter`: whether an improving candidate, executed and
+/// smoothed on a copy, may be applied. Default: `Fidelity_bounds_filter`.
+CGAL_QMS_NAMED_PARAMETER(acceptance_filter_t, acceptance_filter)
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// A model of `BaseComplexOptimizationStop`: asked at every operator boundary whether to end
+/// the run there (`stopped_by` is then `stop_policy`). Default: `No_stop_policy`.
+CGAL_QMS_NAMED_PARAMETER(stop_policy_t, stop_policy)
 
 #undef CGAL_QMS_NAMED_PARAMETER
 
