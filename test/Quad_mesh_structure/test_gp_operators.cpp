@@ -1002,6 +1002,31 @@ TEST(GPSearch, SharedForbiddenShiftsCloseAsForbiddenSteps)
 }
 
 // Goal-directed (A*) closing finds cycles as cheap as Dijkstra's, and valid GP-operators.
+// The hand-rolled breadth-first search (the benchmark's baseline for BGL's overhead) is an
+// independent implementation of the same search: both must find the same shortest cycles.
+TEST(GPSearch, BglBreadthFirstSearchAgreesWithTheHandRolledOne)
+{
+  Mesh m;
+  if(!load("fertility_3357q.off", m)) return;
+  std::vector<halfedge_descriptor> hs;
+  for(halfedge_descriptor h : halfedges(m))
+    if(!is_border(h, m)) hs.push_back(h);
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<std::size_t> pick(0, hs.size() - 1);
+  QMS::GP_operator_finder<Mesh> finder(m);
+  std::size_t found = 0;
+  for(int i = 0; i < 200; ++i) {
+    const std::size_t v0 = finder.graph().vertex(hs[pick(rng)], i % 3 == 0 ? Op::collapse : (i % 3 == 1 ? Op::shift_left : Op::shift_right));
+    std::vector<std::size_t> a, b;
+    const bool fa = finder.bgl_shortest_cycle(v0, a);
+    const bool fb = finder.hand_rolled_shortest_cycle(v0, b);
+    ASSERT_EQ(fa, fb) << "start " << i;
+    EXPECT_EQ(a, b) << "start " << i;
+    found += fa ? 1 : 0;
+  }
+  EXPECT_GT(found, 100u) << "most starts close on fertility";
+}
+
 TEST(GPSearch, GoalDirectedClosingsCostWhatDijkstrasCost)
 {
   Mesh m;

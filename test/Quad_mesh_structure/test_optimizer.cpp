@@ -352,7 +352,10 @@ TEST(OptimizerSharedMeshes, FertilityFullRun)
   Recording_visitor v;
   const Report r = run_and_check(m, "fertility (full)", v, CGAL::parameters::random_seed(0));
   EXPECT_FALSE(r.reached_maximum_number_of_operations);
-  EXPECT_LE(r.output.base_complex.number_of_patches, 2271u);
+  // The default run (within the bounds) reached 540 patches when this was written; a third of
+  // the input's is what a user may expect of it.
+  EXPECT_LE(r.output.base_complex.number_of_patches, 2271u / 3);
+  EXPECT_GE(double(r.output.faces), 0.7 * 3357.);
   EXPECT_EQ(r.output.singular_vertices, 48u);
   EXPECT_EQ(QMS::singular_valences(m).size(), 2u); // valences 3 and 5
   std::cout << "  FERTILITY: " << r.input.faces << " quads / " << r.input.base_complex.number_of_patches
@@ -402,14 +405,16 @@ TEST(OptimizerSharedMeshes, FertilityBeatsThePapersPointOnBothAxes)
   (void)best;
 }
 
-TEST(OptimizerSharedMeshes, DrillholeAlreadyOptimizedStaysWithin216Patches)
+TEST(OptimizerSharedMeshes, DrillholeAlreadyOptimizedLosesPatchesWithinTheBounds)
 {
   Mesh m;
   ASSERT_TRUE(qms_test::read_shared_mesh("drillhole_1948q.off", m));
   const Report r = QMS::optimize_base_complex(m);
   EXPECT_EQ(r.input.base_complex.number_of_patches, 216u);
-  EXPECT_LE(r.output.base_complex.number_of_patches, 216u);
-  EXPECT_LE(count_patches(m), 216u);
+  // Even the paper's optimized output has helices left that the bounds allow to remove (198
+  // patches when this was written).
+  EXPECT_LE(r.output.base_complex.number_of_patches, 205u);
+  EXPECT_EQ(count_patches(m), r.output.base_complex.number_of_patches);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -1242,3 +1247,6 @@ TEST(UniformRefinement, OpenSubdividedCubeKeepsItsBoundary)
 
 // Stopping a run: the visitor's stop_requested() and time_limit (in this translation unit).
 #include "optimizer_stop_tests.h"
+
+// The score, acceptance filter and stop policies (in this translation unit).
+#include "optimizer_policy_tests.h"

@@ -335,7 +335,8 @@ public:
     m_search->set_prefix(prefix);
     return m_search->bgl_shortest_path(prefix.back(), prefix.front(), path);
   }
-  /// The same search with a hand-rolled BFS over the same filtered graph.
+  /// The same search with a hand-rolled BFS over the same filtered graph: the benchmark's
+  /// baseline for BGL's overhead and the test's independent check of the BGL search.
   bool hand_rolled_shortest_cycle(std::size_t v0, std::vector<std::size_t>& cycle)
   {
     m_search->new_call();

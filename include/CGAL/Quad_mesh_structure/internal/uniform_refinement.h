@@ -3,7 +3,7 @@
 //
 // Every pitch of a refined mesh is even and no single GP-operator improves its base complex
 // (one unit of pitch moves the separatrices by half a coarse quad, off the lines they
-// shared: session 5's measurement on the 92,628-quad dragon). A GP-operator of the coarse
+// shared; doc/measurements.md, Uniform refinements). A GP-operator of the coarse
 // mesh, refined, is the operator that removes two units at once. So the optimizer works on
 // the coarsest mesh the input refines, and refines the result back.
 #ifndef CGAL_QUAD_MESH_STRUCTURE_INTERNAL_UNIFORM_REFINEMENT_H

@@ -1,0 +1,123 @@
+// The optimizer's policies (issue 27): a user's score, acceptance filter and stop policy,
+// passed as named parameters, change what it does; each test also runs the defaults, so that
+// it fails if a policy were ignored.
+// Included by test_optimizer.cpp after optimizer_stop_tests.h (whose off_text() it uses): one
+// translation unit for the optimizer's instantiations.
+#include "qms_test_support.h"
+
+#include <CGAL/Quad_mesh_structure/Base_complex_optimization_stop.h>
+#include <CGAL/Quad_mesh_structure/Base_complex_optimization_visitor_base.h>
+#include <CGAL/Quad_mesh_structure/Fidelity_bounds_filter.h>
+#include <CGAL/Quad_mesh_structure/Patch_gain_score.h>
+#include <CGAL/Quad_mesh_structure/optimize_base_complex.h>
+#include <CGAL/Quad_mesh_structure/singular_vertices.h>
+
+#include <CGAL/boost/graph/IO/OFF.h>
+
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace QMSP = CGAL::Quad_mesh_structure;
+
+// Only lossless operators improve.
+struct Lossless_score
+{
+  QMSP::Patch_gain_score rank;
+  double operator()(const QMSP::Base_complex_optimization_candidate& c) const { return rank(c); }
+  bool is_improving(const QMSP::Base_complex_optimization_candidate& c) const
+  {
+    return c.removed_faces == 0 && rank.is_improving(c);
+  }
+};
+
+// The bounds, and at most `max_removed` quads removed per operator.
+struct Small_operator_filter
+{
+  std::size_t max_removed = 0;
+  QMSP::Fidelity_bounds_filter bounds;
+  template <class M>
+  bool operator()(const QMSP::Base_complex_optimization_check<M>& c) const
+  {
+    return bounds(c) && c.candidate.removed_faces <= max_removed && c.after.number_of_faces() + max_removed >= c.before.number_of_faces();
+  }
+};
+
+// Stops after `k` operators.
+struct Stop_after_operations
+{
+  std::size_t k = 0;
+  bool operator()(const QMSP::Base_complex_optimization_stop_state& s) const { return s.operations >= k; }
+};
+
+// The largest number of quads an applied operator removed.
+struct Largest_removal_visitor : QMSP::Base_complex_optimization_visitor_base
+{
+  std::size_t largest = 0, applied = 0;
+  template <class GPOperator>
+  void on_operator_applied(const GPOperator&, const QMSP::Base_complex_optimization_candidate& c)
+  {
+    ++applied;
+    largest = (std::max)(largest, c.removed_faces);
+  }
+};
+
+} // namespace
+
+TEST(OptimizerPolicies, ScoreThatOnlyTakesLosslessOperatorsKeepsEveryQuad)
+{
+  qms_test::Mesh input;
+  ASSERT_TRUE(qms_test::read_shared_mesh("fertility_3357q.off", input));
+  qms_test::Mesh by_default = input, lossless = input;
+  const auto d = QMSP::optimize_base_complex(by_default, QMSP::parameters::maximum_number_of_operations(std::size_t(6)));
+  ASSERT_LT(d.output.faces, d.input.faces) << "the default score removes quads here";
+  const auto r = QMSP::optimize_base_complex(lossless, QMSP::parameters::maximum_number_of_operations(std::size_t(6),
+                                                         QMSP::parameters::candidate_score(Lossless_score())));
+  EXPECT_EQ(r.output.faces, r.input.faces);
+  EXPECT_GT(r.operations, 0u) << "fertility has lossless improving operators";
+  EXPECT_LT(r.output.base_complex.number_of_patches, r.input.base_complex.number_of_patches);
+  EXPECT_EQ(QMSP::singular_valences(lossless), QMSP::singular_valences(input));
+}
+
+TEST(OptimizerPolicies, FilterWrappingTheBoundsRefusesLargeOperators)
+{
+  qms_test::Mesh input;
+  ASSERT_TRUE(qms_test::read_shared_mesh("fertility_3357q.off", input));
+  qms_test::Mesh by_default = input, filtered = input;
+  Largest_removal_visitor vd, vf;
+  QMSP::optimize_base_complex(by_default, QMSP::parameters::maximum_number_of_operations(std::size_t(6),
+                                            CGAL::parameters::visitor(std::ref(vd))));
+  const std::size_t max_removed = 2;
+  ASSERT_GT(vd.largest, max_removed) << "the default applies larger operators here";
+  Small_operator_filter filter;
+  filter.max_removed = max_removed;
+  const auto r = QMSP::optimize_base_complex(filtered, QMSP::parameters::maximum_number_of_operations(std::size_t(6),
+                                                         QMSP::parameters::acceptance_filter(filter,
+                                                           CGAL::parameters::visitor(std::ref(vf)))));
+  EXPECT_GT(vf.applied, 0u);
+  EXPECT_LE(vf.largest, max_removed);
+  EXPECT_GT(r.rejections[0], 0u) << "candidates within the bounds were refused by the filter alone";
+  EXPECT_LE(r.output_fidelity.hausdorff_relative, 0.01) << "the wrapped bounds still hold";
+  EXPECT_EQ(QMSP::singular_valences(filtered), QMSP::singular_valences(input));
+}
+
+TEST(OptimizerPolicies, StopPolicyEndsTheRunAsTheOperatorBudgetWould)
+{
+  qms_test::Mesh input;
+  ASSERT_TRUE(qms_test::read_shared_mesh("fertility_3357q.off", input));
+  for(unsigned starts : {1u, 2u}) {
+    qms_test::Mesh budget = input, stopped = input;
+    const auto b = QMSP::optimize_base_complex(budget, QMSP::parameters::maximum_number_of_operations(std::size_t(3),
+                                                         QMSP::parameters::number_of_starts(starts)));
+    Stop_after_operations stop;
+    stop.k = 3;
+    const auto s = QMSP::optimize_base_complex(stopped, QMSP::parameters::stop_policy(stop,
+                                                          QMSP::parameters::number_of_starts(starts)));
+    EXPECT_EQ(s.stopped_by, "stop_policy") << starts << " starts";
+    EXPECT_EQ(s.operations, 3u) << starts << " starts";
+    EXPECT_EQ(b.stopped_by, "maximum_number_of_operations");
+    EXPECT_EQ(off_text(stopped), off_text(budget)) << starts << " starts";
+    EXPECT_EQ(s.output.base_complex.number_of_patches, b.output.base_complex.number_of_patches);
+  }
+}
