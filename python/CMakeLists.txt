@@ -1,4 +1,10 @@
-# The Python module `quad_mesh_structure` (pybind11) and its pytest tests.
+# The Python module `quad_mesh_structure` (pybind11) and its pytest tests. Its reports are the
+# tool's (tools/report_json.h), built with nlohmann-json.
+find_package(nlohmann_json 3 CONFIG QUIET)
+if(NOT nlohmann_json_FOUND)
+  message(FATAL_ERROR "The Python module needs nlohmann-json 3 (Debian: apt-get install nlohmann-json3-dev, "
+                      "or bash scripts/setup.sh); -DQMS_BUILD_PYTHON=OFF builds without the module")
+endif()
 # NO_EXTRAS: no LTO (one translation unit gains nothing from it, and the link takes longer).
 pybind11_add_module(quad_mesh_structure_python MODULE NO_EXTRAS quad_mesh_structure_module.cpp)
 set_target_properties(quad_mesh_structure_python PROPERTIES
@@ -6,7 +12,7 @@ set_target_properties(quad_mesh_structure_python PROPERTIES
   LIBRARY_OUTPUT_DIRECTORY ${QMS_PYTHON_MODULE_DIR})
 target_include_directories(quad_mesh_structure_python PRIVATE ${PROJECT_SOURCE_DIR}/tools)
 target_compile_definitions(quad_mesh_structure_python PRIVATE QMS_VERSION="${PROJECT_VERSION}")
-target_link_libraries(quad_mesh_structure_python PRIVATE CGAL::Quad_mesh_structure)
+target_link_libraries(quad_mesh_structure_python PRIVATE CGAL::Quad_mesh_structure nlohmann_json::nlohmann_json)
 # The stubs beside the module, so that the build directory is a complete PYTHONPATH entry.
 configure_file(quad_mesh_structure.pyi ${QMS_PYTHON_MODULE_DIR}/quad_mesh_structure.pyi COPYONLY)
 

@@ -2,6 +2,7 @@
 // q-helices and optimizer on numpy arrays. The options and the JSON reports are the
 // command-line tool's (tools/optimize_options.h, tools/report_json.h), so a Python call and a
 // CLI run with the same options give the same mesh and the same report.
+#include "json_to_python.h"
 #include "optimize_options.h"
 #include "report_json.h"
 
@@ -14,7 +15,6 @@
 #include <pybind11/pybind11.h>
 
 #include <cstdint>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -155,13 +155,6 @@ py::tuple arrays_of(const Mesh& m)
   return py::make_tuple(V, F);
 }
 
-py::object json_to_python(const qms_tools::Json& j)
-{
-  std::ostringstream os;
-  j.write(os);
-  return py::module_::import("json").attr("loads")(os.str());
-}
-
 std::optional<double> feature_angle_from(py::handle angle)
 {
   if(angle.is_none()) return std::nullopt;
@@ -195,7 +188,7 @@ py::object stats(py::handle V, py::handle F, py::handle feature_angle)
     const auto s = QMS::compute_quad_mesh_statistics(m, QMS::parameters::edge_is_feature_map(efm));
     j = qms_tools::stats_report_json(s, QMS::detect_q_helices(m), bool(angle), false);
   }
-  return json_to_python(j);
+  return qms_python::json_to_python(j);
 }
 
 // The base complex of the mesh (V, F), computed without the GIL; `use(m, efm, sep, pid)`
@@ -363,7 +356,7 @@ py::tuple optimize(py::handle V, py::handle F, py::object progress, py::kwargs k
     m.remove_property_map(efm);
   }
   py::tuple arrays = arrays_of(m);
-  return py::make_tuple(arrays[0], arrays[1], json_to_python(qms_tools::optimize_json(r, bool(o.feature_angle))));
+  return py::make_tuple(arrays[0], arrays[1], qms_python::json_to_python(qms_tools::optimize_json(r, bool(o.feature_angle))));
 }
 
 std::string optimize_doc()

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages the project needs, only those that are missing.
 set -euo pipefail
-# The Python module (pybind11 for /usr/bin/python3), its tests (pytest, meshio) and the Blender
-# add-on's headless test (Debian's blender runs that same Python 3.11).
+# The tool's argument parser and JSON reports (CLI11, nlohmann-json), the Python module (pybind11
+# for /usr/bin/python3), its tests (pytest, meshio) and the Blender add-on's headless test
+# (Debian's blender runs that same Python 3.11).
 packages=(cmake g++ make libcgal-dev libboost-graph-dev libeigen3-dev libgmp-dev libmpfr-dev
-          libgtest-dev libbenchmark-dev
+          libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev
           pybind11-dev python3-pybind11 python3-dev python3-numpy python3-pytest python3-meshio blender)
 missing=()
 for p in "${packages[@]}"; do

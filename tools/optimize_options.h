@@ -30,7 +30,7 @@ typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
 typedef CGAL::Surface_mesh<K::Point_3> Mesh;
 typedef Mesh::Property_map<Mesh::Edge_index, bool> Edge_flags;
 
-// A wrong option value: the CLI prints its usage (exit 64); pybind11 turns an
+// A wrong option value: the CLI names it and exits with 64 (EX_USAGE); pybind11 turns an
 // invalid_argument into Python's ValueError.
 struct Usage_error : std::invalid_argument { using std::invalid_argument::invalid_argument; };
 
@@ -115,6 +115,7 @@ inline const std::vector<Option_spec>& optimize_option_specs()
   return specs;
 }
 
+// The CLI's conversions of a value (CLI11's own would read "010" as eight and accept "inf").
 inline double parse_double(const std::string& s, const std::string& what)
 {
   char* end = nullptr;

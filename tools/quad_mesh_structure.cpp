@@ -1,17 +1,17 @@
 // quad_mesh_structure: the package's command-line tool, for people who do not write C++.
 //
-//   quad_mesh_structure stats MESH [--json FILE|-] [--feature-angle DEG] [--repair]
+//   quad_mesh_structure stats MESH [--json FILE|-] [--helices FILE] [--feature-angle DEG] [--repair]
 //   quad_mesh_structure base-complex MESH OUT [--patches OUT.ply] [--feature-angle DEG] [--repair]
-//   quad_mesh_structure optimize IN OUT [--json FILE|-] [--feature-angle DEG] [--allow-singularity-merges]
-//                                [--smoothing-iterations N] [--seed N] [--max-operations N] [--no-coarsening]
-//                                [--time-limit SECONDS] [--quiet]
+//   quad_mesh_structure optimize IN OUT [--json FILE|-] [--quiet] [the options of optimize_options.h]
 //   quad_mesh_structure demo [--output-dir DIR]
+//   quad_mesh_structure [COMMAND] --help
 //
-// Every file is written through Atomic_file_writer (a complete file or the old one, never a
-// partial one). SIGINT / SIGTERM during optimize stop the search at its next operator
-// boundary and write the best state (exit 130 / 143); a second one ends the process at once.
+// CLI11 parses the arguments (exit 64 on a usage error), nlohmann-json writes the reports
+// (report_json.h). Every file is written through Atomic_file_writer (a complete file or the
+// old one, never a partial one). SIGINT / SIGTERM during optimize stop the search at its next
+// operator boundary and write the best state (exit 130 / 143); a second one ends the process
+// at once.
 #include "atomic_file_writer.h"
-#include "json_writer.h"
 #include "optimize_options.h"
 #include "report_json.h"
 
@@ -32,6 +32,9 @@
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <csignal>
@@ -43,6 +46,7 @@
 #include <limits>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -54,49 +58,78 @@ namespace QMS = CGAL::Quad_mesh_structure;
 using qms_tools::K;
 using qms_tools::Mesh;
 using qms_tools::Json;
+using qms_tools::Optimize_options;
 using qms_tools::Usage_error;
-using qms_tools::parse_double;
-using qms_tools::parse_count;
 using qms_tools::Write_error;
 
 namespace {
 
 struct Input_error : std::runtime_error { using std::runtime_error::runtime_error; };
 
-const char* usage_text =
-  "usage:\n"
-  "  quad_mesh_structure stats MESH [--json FILE|-] [--helices FILE] [--feature-angle DEG] [--repair]\n"
-  "  quad_mesh_structure base-complex MESH OUT [--patches OUT.ply] [--feature-angle DEG] [--repair]\n"
-  "  quad_mesh_structure optimize IN OUT [--json FILE|-] [--quiet] [OPTIONS, listed below]\n"
-  "  quad_mesh_structure demo [--output-dir DIR]\n"
-  "MESH: an all-quad OFF, OBJ or PLY file. --repair orients flipped faces and drops isolated\n"
-  "vertices instead of rejecting the file. --feature-angle marks edges whose dihedral angle\n"
-  "exceeds DEG degrees as features (extra patch borders, reported beside the plain figures;\n"
-  "never shifted nor merged by optimize). --helices writes the minimal q-helices as polylines\n"
-  "(CGAL .polylines.txt) and lists them (pitch, turn length, length, winding number) on stdout.\n"
-  "--threads: threads of optimize (default: the cores of this machine); the result is the same\n"
-  "with any number. A uniform refinement (each quad of a coarser mesh split into four, as by\n"
-  "Catmull-Clark subdivision) is optimized on the coarsest mesh it refines and refined back;\n"
-  "--no-coarsening optimizes it as it is.\n"
-  "--time-limit stops the search after SECONDS and writes the best state so far (exit 0);\n"
-  "SIGINT or SIGTERM (Ctrl-C) does the same once (exit 130 / 143, stopped_by \"interrupted\"),\n"
-  "a second one ends at once without writing. Files are written to a temporary file in the\n"
-  "target's directory and renamed over the target when complete, so OUT may be IN; on a\n"
-  "write failure the target is left as it was and the exit code is 74.\n";
+// The texts of --help beside the options CLI11 lists.
+const char* tool_description =
+  "The global structure of all-quad meshes: statistics, the base complex, and its optimization\n"
+  "(q-helix removal with GP-operators, Bommes et al. 2011). `quad_mesh_structure COMMAND --help`\n"
+  "shows one command.";
+const char* tool_footer =
+  "MESH: an all-quad OFF, OBJ or PLY file. Files are written to a temporary file in the\n"
+  "target's directory and renamed over the target when complete, so OUT may be IN. Exit codes:\n"
+  "0 done, 2 unreadable or non-quad input, 64 a usage error, 74 a failed write (the target is\n"
+  "left as it was), 130 / 143 optimize stopped by SIGINT / SIGTERM.";
+const char* stats_footer =
+  "--helices writes the minimal q-helices as polylines (CGAL .polylines.txt) and lists them\n"
+  "(pitch, turn length, length, winding number) on stdout. With --json - the report goes to\n"
+  "stdout instead of the table.";
+const char* optimize_footer =
+  "A uniform refinement (each quad of a coarser mesh split into four, as by Catmull-Clark\n"
+  "subdivision) is optimized on the coarsest mesh it refines and refined back; --no-coarsening\n"
+  "optimizes it as it is. --time-limit stops the search after that many seconds and writes the\n"
+  "best state so far (exit 0); SIGINT or SIGTERM (Ctrl-C) does the same once (exit 130 / 143,\n"
+  "stopped_by \"interrupted\"), a second one ends at once without writing.";
 
-// The usage: the text above, then optimize's options from the table the Python module reads,
-// so that the list cannot fall behind the options.
-std::string usage()
+// Options of the table (optimize_options.h) as options of `cmd`, all of them or those named in
+// `only`. The values are read by parse_count() and parse_double(), not by CLI11, whose
+// integers are in base 0 (010 is eight) and whose numbers may be "inf": a count stays decimal
+// and a number finite, as they have always been.
+void add_table_options(CLI::App& cmd, Optimize_options& o, const std::vector<std::string>& only = {})
 {
-  std::string u = usage_text;
-  u += "optimize's options:\n";
   for(const auto& spec : qms_tools::optimize_option_specs()) {
-    std::string name = std::string("  --") + spec.name + (spec.kind == qms_tools::Option_kind::flag ? "" : " X");
-    if(name.size() < 28) name.resize(28, ' ');
-    else name += " ";
-    u += name + spec.help + "\n";
+    if(!only.empty() && std::find(only.begin(), only.end(), spec.name) == only.end()) continue;
+    const std::string flag = std::string("--") + spec.name;
+    // A bad value is CLI11's ValidationError, reported as every other usage error.
+    auto set = [&o, &spec, flag](const std::function<void(qms_tools::Option_value&)>& read) {
+      qms_tools::Option_value v;
+      try {
+        read(v);
+      } catch(const Usage_error& e) {
+        throw CLI::ValidationError(e.what());
+      }
+      spec.set(o, v);
+    };
+    switch(spec.kind) {
+      case qms_tools::Option_kind::flag:
+        cmd.add_flag_callback(flag, [set] { set([](qms_tools::Option_value& v) { v.flag = true; }); }, spec.help);
+        break;
+      case qms_tools::Option_kind::count:
+        cmd.add_option_function<std::string>(flag, [set, flag](const std::string& s) {
+          set([&](qms_tools::Option_value& v) { v.count = qms_tools::parse_count(s, flag); });
+        }, spec.help)->type_name("N");
+        break;
+      case qms_tools::Option_kind::number:
+        cmd.add_option_function<std::string>(flag, [set, flag](const std::string& s) {
+          set([&](qms_tools::Option_value& v) { v.number = qms_tools::parse_double(s, flag); });
+        }, spec.help)->type_name("X");
+        break;
+    }
   }
-  return u;
+}
+
+// `--json FILE|-`: a report to FILE, or to stdout instead of the table.
+void add_json_option(CLI::App& cmd, std::optional<std::string>& json, const std::string& what)
+{
+  cmd.add_option_function<std::string>("--json", [&json](const std::string& s) { json = s; },
+                                       "write " + what + " as JSON to FILE (- for stdout, instead of the table)")
+    ->type_name("FILE|-");
 }
 
 // The first SIGINT / SIGTERM of optimize: the visitor asks the optimizer to stop. Only this
@@ -174,54 +207,11 @@ void write_mesh_file(const std::string& file, const Mesh& m)
                      [&](std::ostream& os) { return CGAL::IO::write_PLY(os, m, np); });
 }
 
-// Command-line arguments: positionals and --options with or without a value.
-struct Args
-{
-  std::vector<std::string> positional;
-  std::map<std::string, std::string> options;
-  bool has(const std::string& k) const { return options.count(k) != 0; }
-  std::string get(const std::string& k, const std::string& d = "") const
-  {
-    auto it = options.find(k);
-    return it == options.end() ? d : it->second;
-  }
-};
-
-Args parse(int argc, char** argv, int first, const std::vector<std::string>& flags,
-           const std::vector<std::string>& valued)
-{
-  Args a;
-  for(int i = first; i < argc; ++i) {
-    const std::string s = argv[i];
-    if(s.size() > 2 && s.compare(0, 2, "--") == 0) {
-      if(std::find(flags.begin(), flags.end(), s) != flags.end())
-        a.options[s] = "1";
-      else if(std::find(valued.begin(), valued.end(), s) != valued.end()) {
-        if(i + 1 >= argc) throw Usage_error("option " + s + " needs a value");
-        a.options[s] = argv[++i];
-      } else
-        throw Usage_error("unknown option " + s);
-    } else
-      a.positional.push_back(s);
-  }
-  return a;
-}
-
 void read_mesh(const std::string& file, Mesh& m, bool repair)
 {
   const QMS::Mesh_check c = QMS::read_quad_mesh(file, m, QMS::parameters::repair_polygon_soup(repair));
   if(!c)
     throw Input_error(file + ": " + c.message + " [" + QMS::to_string(c.defect) + "]");
-}
-
-// Feature edges from the dihedral angle, or none.
-Mesh::Property_map<Mesh::Edge_index, bool> feature_map(Mesh& m, const Args& a)
-{
-  std::optional<double> angle;
-  if(a.has("--feature-angle"))
-    angle = parse_double(a.get("--feature-angle"), "--feature-angle");
-  qms_tools::check_feature_angle(angle, "--feature-angle");
-  return qms_tools::add_feature_map(m, angle);
 }
 
 std::string histogram_text(const std::map<unsigned int, std::size_t>& h)
@@ -252,32 +242,58 @@ void print_stats(std::ostream& os, const std::string& name, const QMS::Quad_mesh
        << "  patches with features      " << s.base_complex_with_features.number_of_patches << "\n";
 }
 
+// Indented by two, one key per line, as the reports have always been laid out.
 void write_json(const Json& j, const std::string& target)
 {
-  if(target == "-") { j.write(std::cout); std::cout << "\n"; return; }
+  if(target == "-") { std::cout << j.dump(2) << "\n"; return; }
   qms_tools::write_file_atomically(target, [&](std::ostream& os) {
-    j.write(os);
-    os << "\n";
+    os << j.dump(2) << "\n";
     return bool(os);
   });
 }
 
-int cmd_stats(int argc, char** argv)
+// The arguments of each command, filled by CLI11 (main()).
+struct Stats_args
 {
-  const Args a = parse(argc, argv, 2, {"--repair"}, {"--json", "--feature-angle", "--helices"});
-  if(a.positional.size() != 1) throw Usage_error("stats takes exactly one MESH");
+  std::string mesh;
+  std::optional<std::string> json, helices;
+  Optimize_options input; // --repair and --feature-angle
+};
+
+struct Base_complex_args
+{
+  std::string mesh, out, patches;
+  Optimize_options input; // --repair and --feature-angle
+};
+
+struct Optimize_args
+{
+  std::string in, out;
+  std::optional<std::string> json;
+  bool quiet = false;
+  Optimize_options options;
+};
+
+struct Demo_args
+{
+  std::string output_dir = ".";
+};
+
+int cmd_stats(const Stats_args& a)
+{
+  qms_tools::check_feature_angle(a.input.feature_angle, "--feature-angle");
   Mesh m;
-  read_mesh(a.positional[0], m, a.has("--repair"));
-  auto efm = feature_map(m, a);
+  read_mesh(a.mesh, m, a.input.repair);
+  auto efm = qms_tools::add_feature_map(m, a.input.feature_angle);
   const auto s = QMS::compute_quad_mesh_statistics(m, QMS::parameters::edge_is_feature_map(efm));
   const auto helices = QMS::detect_q_helices(m);
   const long nh = long(helices.helices.size());
-  const bool with_features = a.has("--feature-angle");
-  const bool json_to_stdout = a.get("--json") == "-";
+  const bool with_features = bool(a.input.feature_angle);
+  const bool json_to_stdout = a.json == "-";
   if(!json_to_stdout)
-    print_stats(std::cout, a.positional[0], s, with_features, nh);
-  if(a.has("--helices")) {
-    qms_tools::write_file_atomically(a.get("--helices"), [&](std::ostream& os) {
+    print_stats(std::cout, a.mesh, s, with_features, nh);
+  if(a.helices) {
+    qms_tools::write_file_atomically(*a.helices, [&](std::ostream& os) {
       os.precision(17);
       QMS::write_q_helices_polylines(os, m, helices.helices);
       return bool(os);
@@ -288,8 +304,8 @@ int cmd_stats(int argc, char** argv)
         std::cout << "    " << h.pitch << " " << h.turn_length << " " << h.length << " " << h.winding_number << "\n";
     }
   }
-  if(a.has("--json"))
-    write_json(qms_tools::stats_report_json(s, helices, with_features, a.has("--helices")), a.get("--json"));
+  if(a.json)
+    write_json(qms_tools::stats_report_json(s, helices, with_features, bool(a.helices)), *a.json);
   return 0;
 }
 
@@ -356,17 +372,16 @@ Layout_files write_base_complex(Mesh& m, Mesh::Property_map<Mesh::Edge_index, bo
   return r;
 }
 
-int cmd_base_complex(int argc, char** argv)
+int cmd_base_complex(const Base_complex_args& a)
 {
-  const Args a = parse(argc, argv, 2, {"--repair"}, {"--patches", "--feature-angle"});
-  if(a.positional.size() != 2) throw Usage_error("base-complex takes MESH and OUT");
-  check_mesh_format(a.positional[1]);
+  qms_tools::check_feature_angle(a.input.feature_angle, "--feature-angle");
+  check_mesh_format(a.out);
   Mesh m;
-  read_mesh(a.positional[0], m, a.has("--repair"));
-  auto efm = feature_map(m, a);
-  const Layout_files r = write_base_complex(m, efm, a.positional[1], a.get("--patches"));
-  std::cout << a.positional[0] << ": " << r.stats.number_of_patches << " patches, "
-            << r.layout.number_of_polygons << " written to " << a.positional[1];
+  read_mesh(a.mesh, m, a.input.repair);
+  auto efm = qms_tools::add_feature_map(m, a.input.feature_angle);
+  const Layout_files r = write_base_complex(m, efm, a.out, a.patches);
+  std::cout << a.mesh << ": " << r.stats.number_of_patches << " patches, "
+            << r.layout.number_of_polygons << " written to " << a.out;
   if(r.layout.number_of_skipped_patches)
     std::cout << " (" << r.layout.number_of_skipped_patches << " patches are not disks with 3+ corners and have no polygon)";
   std::cout << "\n";
@@ -411,39 +426,12 @@ struct Progress_visitor : QMS::Base_complex_optimization_visitor_base
 
 using qms_tools::Optimize_result;
 
-// The options of `optimize` from the command line, by the table the Python module reads too.
-qms_tools::Optimize_options optimize_options(const Args& a)
-{
-  qms_tools::Optimize_options o;
-  for(const auto& spec : qms_tools::optimize_option_specs()) {
-    const std::string flag = std::string("--") + spec.name;
-    if(!a.has(flag)) continue;
-    qms_tools::Option_value v;
-    switch(spec.kind) {
-      case qms_tools::Option_kind::flag: v.flag = true; break;
-      case qms_tools::Option_kind::count: v.count = parse_count(a.get(flag), flag); break;
-      case qms_tools::Option_kind::number: v.number = parse_double(a.get(flag), flag); break;
-    }
-    spec.set(o, v);
-  }
-  qms_tools::check_optimize_options(o, [](const char* name) { return std::string("--") + name; });
-  return o;
-}
-
-// The option names `optimize` accepts: the table's, and the two that shape its output.
-void optimize_option_names(std::vector<std::string>& flags, std::vector<std::string>& valued)
-{
-  flags = {"--quiet"};
-  valued = {"--json"};
-  for(const auto& spec : qms_tools::optimize_option_specs())
-    (spec.kind == qms_tools::Option_kind::flag ? flags : valued).push_back(std::string("--") + spec.name);
-}
-
-Optimize_result optimize_mesh(Mesh& m, Mesh::Property_map<Mesh::Edge_index, bool> efm, const Args& a)
+Optimize_result optimize_mesh(Mesh& m, Mesh::Property_map<Mesh::Edge_index, bool> efm,
+                              const Optimize_options& o, bool quiet)
 {
   Progress_visitor visitor;
-  visitor.quiet = a.has("--quiet");
-  Optimize_result r = qms_tools::run_optimize(m, efm, optimize_options(a), visitor);
+  visitor.quiet = quiet;
+  Optimize_result r = qms_tools::run_optimize(m, efm, o, visitor);
   // The library says `visitor` when ours asked it to stop: here that is a signal.
   if(r.report.stopped_by == "visitor") r.report.stopped_by = "interrupted";
   return r;
@@ -470,40 +458,36 @@ void print_optimize(std::ostream& os, const Optimize_result& r)
      << ", size growth " << rep.rejections[2] << ", distance " << rep.rejections[3] << ", quad floor " << rep.rejections[4] << "\n";
 }
 
-int cmd_optimize(int argc, char** argv)
+int cmd_optimize(const Optimize_args& a)
 {
-  std::vector<std::string> flags, valued;
-  optimize_option_names(flags, valued);
-  const Args a = parse(argc, argv, 2, flags, valued);
-  if(a.positional.size() != 2) throw Usage_error("optimize takes IN and OUT");
-  // The outputs' directories before a long run, not after it.
-  check_mesh_format(a.positional[1]);
-  qms_tools::check_target_directory(a.positional[1]);
-  if(a.has("--json") && a.get("--json") != "-") qms_tools::check_target_directory(a.get("--json"));
+  // The checks across options before anything else, then the outputs' directories before a
+  // long run, not after it.
+  qms_tools::check_optimize_options(a.options, [](const char* name) { return std::string("--") + name; });
+  check_mesh_format(a.out);
+  qms_tools::check_target_directory(a.out);
+  if(a.json && *a.json != "-") qms_tools::check_target_directory(*a.json);
   install_signal_handlers(on_stop_signal);
   Mesh m;
-  read_mesh(a.positional[0], m, a.has("--repair"));
-  auto efm = feature_map(m, a);
-  const Optimize_result r = optimize_mesh(m, efm, a);
+  read_mesh(a.in, m, a.options.repair);
+  auto efm = qms_tools::add_feature_map(m, a.options.feature_angle);
+  const Optimize_result r = optimize_mesh(m, efm, a.options, a.quiet);
   m.remove_property_map(efm);
   if(interrupted_by != 0)
     std::cerr << "optimize: " << (interrupted_by == SIGINT ? "SIGINT" : "SIGTERM")
               << ", writing the best state so far (another signal ends at once, without writing)\n";
-  write_mesh_file(a.positional[1], m);
-  if(a.get("--json") != "-") {
-    std::cout << a.positional[0] << " -> " << a.positional[1] << "\n";
+  write_mesh_file(a.out, m);
+  if(a.json != "-") {
+    std::cout << a.in << " -> " << a.out << "\n";
     print_optimize(std::cout, r);
   }
-  if(a.has("--json"))
-    write_json(qms_tools::optimize_json(r, a.has("--feature-angle")), a.get("--json"));
+  if(a.json)
+    write_json(qms_tools::optimize_json(r, bool(a.options.feature_angle)), *a.json);
   return interrupted_by != 0 ? 128 + int(interrupted_by) : 0;
 }
 
-int cmd_demo(int argc, char** argv)
+int cmd_demo(const Demo_args& a)
 {
-  const Args a = parse(argc, argv, 2, {}, {"--output-dir"});
-  if(!a.positional.empty()) throw Usage_error("demo takes no positional argument");
-  const std::string dir = a.get("--output-dir", ".");
+  const std::string dir = a.output_dir;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if(ec) throw Input_error("cannot create '" + dir + "': " + ec.message());
@@ -520,12 +504,11 @@ int cmd_demo(int argc, char** argv)
   std::cout << "wrote " << prefix << ".off, " << prefix << "_base_complex.off, " << prefix << "_patches.ply\n\n";
 
   std::cout << "optimizing its base complex (q-helix removal with GP-operators):\n";
-  Args quiet;
-  quiet.options["--quiet"] = "1";
   // The sheared band cuts the cube's corners: the straightened cube lies up to a few percent
   // of the diagonal from it, so the demo turns the distance bound off (the other bounds stay).
-  quiet.options["--max-hausdorff"] = "1";
-  const Optimize_result r = optimize_mesh(m, efm, quiet);
+  Optimize_options o;
+  o.max_hausdorff = 1;
+  const Optimize_result r = optimize_mesh(m, efm, o, true);
   print_optimize(std::cout, r);
   const std::string out = dir + "/demo_cube_shift1_optimized";
   write_mesh_file(out + ".off", m);
@@ -534,23 +517,104 @@ int cmd_demo(int argc, char** argv)
   return 0;
 }
 
+// A command of the tool, with its own --help (the top level's prints every command).
+CLI::App* add_command(CLI::App& app, const std::string& name, const std::string& description,
+                      const std::string& footer = std::string())
+{
+  CLI::App* cmd = app.add_subcommand(name, description);
+  cmd->set_help_all_flag();
+  cmd->set_help_flag("-h,--help", "print this command's options and exit");
+  if(!footer.empty()) cmd->footer(footer);
+  return cmd;
+}
+
+void add_positional(CLI::App& cmd, const std::string& name, std::string& value, const std::string& description)
+{
+  cmd.add_option(name, value, description)->required()->type_name("");
+}
+
+// A usage error: what is wrong, and where the options are explained.
+int usage_failure(const std::string& command, const std::string& message)
+{
+  const std::string tool = "quad_mesh_structure" + (command.empty() ? std::string() : " " + command);
+  std::cerr << tool << ": " << message << "\nRun '" << tool << " --help' for the options.\n";
+  return 64; // EX_USAGE
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
+  install_signal_handlers(on_exit_signal); // (optimize installs its own)
+  CLI::App app(tool_description, "quad_mesh_structure");
+  app.footer(tool_footer);
+  // An option given twice takes its last value, as it always has (CLI11 would refuse it).
+  app.option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  // Before the commands, which copy the top level's help flags.
+  app.set_help_flag();
+  app.set_help_all_flag("-h,--help", "print every command with its options and exit");
+  app.require_subcommand(1);
+
+  Stats_args stats;
+  CLI::App* stats_cmd = add_command(app, "stats", "Prints the mesh's figures (valences, base complex, q-helices).",
+                                    stats_footer);
+  add_positional(*stats_cmd, "MESH", stats.mesh, "the quad mesh");
+  add_json_option(*stats_cmd, stats.json, "the figures");
+  stats_cmd->add_option_function<std::string>("--helices", [&](const std::string& s) { stats.helices = s; },
+                                              "write the minimal q-helices as polylines to FILE")
+    ->type_name("FILE");
+  add_table_options(*stats_cmd, stats.input, {"feature-angle", "repair"});
+
+  Base_complex_args bc;
+  CLI::App* bc_cmd = add_command(app, "base-complex", "Writes the base complex's coarse layout mesh.");
+  add_positional(*bc_cmd, "MESH", bc.mesh, "the quad mesh");
+  add_positional(*bc_cmd, "OUT", bc.out, "the layout (OFF, OBJ or PLY by the extension)");
+  bc_cmd->add_option("--patches", bc.patches, "write the input with its faces coloured by patch to this PLY file")
+    ->type_name("OUT.ply");
+  add_table_options(*bc_cmd, bc.input, {"feature-angle", "repair"});
+
+  Optimize_args opt;
+  CLI::App* opt_cmd = add_command(app, "optimize",
+                                  "Removes q-helices with GP-operators within the fidelity bounds; progress on stderr.",
+                                  optimize_footer);
+  add_positional(*opt_cmd, "IN", opt.in, "the quad mesh");
+  add_positional(*opt_cmd, "OUT", opt.out, "the optimized mesh (OFF, OBJ or PLY by the extension; may be IN)");
+  add_json_option(*opt_cmd, opt.json, "the report");
+  opt_cmd->add_flag("--quiet", opt.quiet, "no progress on stderr");
+  add_table_options(*opt_cmd, opt.options);
+
+  Demo_args demo;
+  CLI::App* demo_cmd = add_command(app, "demo",
+                                   "Generates the paper's shifted-band cube (Figure 1(b)), optimizes it and writes both.");
+  demo_cmd->add_option("--output-dir", demo.output_dir, "where the files go (default: the current directory)")
+    ->type_name("DIR");
+
+  // `quad_mesh_structure help`, as it has always worked; CLI11 takes the arguments reversed.
+  std::vector<std::string> given(argv + 1, argv + argc);
+  if(given.size() == 1 && given[0] == "help") given[0] = "--help";
+  std::vector<std::string> args(given.rbegin(), given.rend());
+  std::string command;
   try {
-    install_signal_handlers(on_exit_signal); // (optimize installs its own)
-    if(argc < 2) throw Usage_error("missing command");
-    const std::string cmd = argv[1];
-    if(cmd == "stats") return cmd_stats(argc, argv);
-    if(cmd == "base-complex") return cmd_base_complex(argc, argv);
-    if(cmd == "demo") return cmd_demo(argc, argv);
-    if(cmd == "optimize") return cmd_optimize(argc, argv);
-    if(cmd == "-h" || cmd == "--help" || cmd == "help") { std::cout << usage(); return 0; }
-    throw Usage_error("unknown command '" + cmd + "'");
+    app.parse(args);
+    command = app.get_subcommands().front()->get_name();
+  } catch(const CLI::ParseError& e) {
+    if(e.get_exit_code() == 0) return app.exit(e); // --help
+    const auto parsed = app.get_subcommands();
+    if(!parsed.empty()) return usage_failure(parsed.front()->get_name(), e.what());
+    // CLI11 only says that a command is missing; name what stood in its place.
+    const std::string first = given.empty() ? std::string() : given.front();
+    return usage_failure("", first.empty() ? std::string("missing command") :
+                             (first[0] == '-' ? "unknown option " + first : "unknown command '" + first + "'") +
+                             " (the commands are stats, base-complex, optimize and demo)");
+  }
+
+  try {
+    if(stats_cmd->parsed()) return cmd_stats(stats);
+    if(bc_cmd->parsed()) return cmd_base_complex(bc);
+    if(opt_cmd->parsed()) return cmd_optimize(opt);
+    return cmd_demo(demo);
   } catch(const Usage_error& e) {
-    std::cerr << "quad_mesh_structure: " << e.what() << "\n" << usage();
-    return 64;
+    return usage_failure(command, e.what());
   } catch(const QMS::Invalid_quad_mesh& e) {
     std::cerr << "quad_mesh_structure: " << e.what() << "\n";
     return 2;

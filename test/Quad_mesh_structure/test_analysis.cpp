@@ -17,6 +17,9 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <string>
+#include <utility>
+#include <vector>
 #include <unistd.h>
 
 namespace QMS = CGAL::Quad_mesh_structure;
@@ -346,6 +349,63 @@ TEST(CommandLine, HelpListsEveryOptimizeOption)
                             "--no-coarsening", "--unbounded", "--max-size-growth", "--max-hausdorff",
                             "--min-face-ratio", "--starts", "--time-limit"})
     EXPECT_NE(out.find(option), std::string::npos) << option << " is missing from:\n" << out;
+}
+
+// `COMMAND --help` shows that command's usage and options, not another command's.
+TEST(CommandLine, EveryCommandHasItsOwnHelp)
+{
+  const std::vector<std::pair<std::string, std::vector<std::string> > > commands = {
+    {"stats", {"MESH", "--json", "--helices", "--feature-angle", "--repair"}},
+    {"base-complex", {"MESH", "OUT", "--patches", "--feature-angle", "--repair"}},
+    {"optimize", {"IN", "OUT", "--json", "--quiet", "--feature-angle", "--repair", "--allow-singularity-merges",
+                  "--smoothing-iterations", "--seed", "--max-operations", "--face-loss-weight", "--min-faces",
+                  "--threads", "--no-coarsening", "--unbounded", "--max-size-growth", "--max-hausdorff",
+                  "--min-face-ratio", "--starts", "--time-limit"}},
+    {"demo", {"--output-dir"}}};
+  for(const auto& c : commands) {
+    SCOPED_TRACE(c.first);
+    std::string out;
+    ASSERT_EQ(run(c.first + " --help", &out), 0) << out;
+    EXPECT_NE(out.find("Usage: quad_mesh_structure " + c.first), std::string::npos) << out;
+    for(const auto& word : c.second)
+      EXPECT_NE(out.find(word), std::string::npos) << word << " is missing from:\n" << out;
+    for(const auto& other : commands)
+      if(other.first != c.first)
+        EXPECT_EQ(out.find("Usage: quad_mesh_structure " + other.first), std::string::npos) << out;
+    EXPECT_EQ(c.first == "stats", out.find("--helices") != std::string::npos) << "only stats has --helices";
+  }
+}
+
+// An unknown flag, a missing value or a bad number is a usage error (64) naming the option,
+// before any work: nothing is written.
+TEST(CommandLine, UnknownFlagsAndBadValuesAreRefusedByName)
+{
+  const std::string duck = "\"" + qms_test::shared_mesh_path("duck_miq8_qex_267q.obj") + "\"";
+  const auto out_mesh = temp_dir() / "refused_out.obj";
+  std::filesystem::remove(out_mesh);
+  const std::string out = "\"" + out_mesh.string() + "\"";
+  const std::vector<std::pair<std::string, std::string> > cases = {
+    {"stats " + duck + " --no-such-flag", "--no-such-flag"},
+    {"base-complex " + duck + " " + out + " --no-such-flag", "--no-such-flag"},
+    {"optimize " + duck + " " + out + " --no-such-flag", "--no-such-flag"},
+    {"optimize " + duck + " " + out + " --helices h.txt", "--helices"}, // (stats's, not optimize's)
+    {"demo --no-such-flag", "--no-such-flag"},
+    {"--no-such-flag", "--no-such-flag"},
+    {"frobnicate", "frobnicate"},
+    {"optimize " + duck + " " + out + " --seed", "--seed"},
+    {"optimize " + duck + " " + out + " --seed 1x", "--seed"},
+    {"optimize " + duck + " " + out + " --seed -1", "--seed"},
+    {"optimize " + duck + " " + out + " --max-hausdorff nan", "--max-hausdorff"},
+    {"optimize " + duck + " " + out + " --starts 0", "--starts"},
+    {"stats " + duck + " --feature-angle abc", "--feature-angle"},
+    {"optimize " + duck, "OUT"}};
+  for(const auto& c : cases) {
+    SCOPED_TRACE(c.first);
+    std::string text;
+    EXPECT_EQ(run(c.first, &text), 64) << text;
+    EXPECT_NE(text.find(c.second), std::string::npos) << text;
+    EXPECT_FALSE(std::filesystem::exists(out_mesh));
+  }
 }
 
 TEST(CommandLine, BadInputGivesOneClearLineAndNonZeroExit)
