@@ -20,3 +20,9 @@ target_link_libraries(tool_make_cubes PRIVATE CGAL::Quad_mesh_structure)
 add_executable(soak_gp_operators EXCLUDE_FROM_ALL soak_gp_operators.cpp)
 target_link_libraries(soak_gp_operators PRIVATE CGAL::Quad_mesh_structure benchmark::benchmark)
 target_compile_definitions(soak_gp_operators PRIVATE QMS_SHARED_MESHES_DIR="${QMS_SHARED_MESHES_DIR}")
+
+# The quad-loop reduction's figures on the meshes of issue 28 (a plain program, not a Google
+# Benchmark: one run per mesh, `build/bin/quad_loop_reduction`).
+add_executable(quad_loop_reduction ${CMAKE_CURRENT_SOURCE_DIR}/quad_loop_reduction.cpp)
+target_link_libraries(quad_loop_reduction PRIVATE CGAL::Quad_mesh_structure)
+target_compile_definitions(quad_loop_reduction PRIVATE QMS_SHARED_MESHES_DIR="${QMS_SHARED_MESHES_DIR}")

@@ -12,6 +12,8 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <functional>
+
 namespace CGAL {
 namespace Quad_mesh_structure {
 namespace internal_np {
@@ -30,6 +32,9 @@ enum maximum_hausdorff_distance_t { maximum_hausdorff_distance };
 enum minimum_face_ratio_t { minimum_face_ratio };
 enum number_of_starts_t { number_of_starts };
 enum time_limit_t { time_limit };
+enum collapse_quad_loops_t { collapse_quad_loops };
+enum reference_mesh_t { reference_mesh };
+enum reference_edge_is_feature_t { reference_edge_is_feature };
 } // namespace internal_np
 
 /// \ingroup PkgQuadMeshStructureNamedParameters
@@ -137,6 +142,30 @@ CGAL_QMS_NAMED_PARAMETER(number_of_starts_t, number_of_starts)
 /// (refined back, smoothed, checked whole), and `Base_complex_optimization_report::stopped_by`
 /// says `time_limit`. The finishing steps run after it. Default: no limit.
 CGAL_QMS_NAMED_PARAMETER(time_limit_t, time_limit)
+
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// `bool`: after helix removal, the quad-loop reduction of `collapse_quad_loops()` (the
+/// paper's FANDISK experiment): poly-chords whose collapse lowers the patch count, merges no
+/// singular vertices, moves none onto a feature line, collapses no feature edge and keeps the
+/// bounds against the input. Default: `false`.
+CGAL_QMS_NAMED_PARAMETER(collapse_quad_loops_t, collapse_quad_loops)
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// The edge flags of `reference_mesh`: a property map with key type `edge_descriptor` of the
+/// reference and value type `bool`, `true` for its feature edges (the crease lines that
+/// feature vertices slide along when smoothed). Default: no feature edge.
+CGAL_QMS_NAMED_PARAMETER(reference_edge_is_feature_t, reference_edge_is_feature_map)
+
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// The mesh the fidelity bounds are measured against and smoothing projects onto, usually the
+/// original input of an optimization (`collapse_quad_loops()`); it is held by reference and
+/// must outlive the call. Default: the mesh itself, as it is when the call begins.
+template <typename PolygonMesh, typename Base = Default>
+CGAL::Named_function_parameters<std::reference_wrapper<const PolygonMesh>, internal_np::reference_mesh_t, Base>
+reference_mesh(const PolygonMesh& m, const Base& b = Base())
+{
+  return CGAL::Named_function_parameters<std::reference_wrapper<const PolygonMesh>, internal_np::reference_mesh_t, Base>(
+    std::cref(m), b);
+}
 
 #undef CGAL_QMS_NAMED_PARAMETER
 

@@ -7,6 +7,7 @@
 #include <CGAL/Quad_mesh_structure/gp_operator.h>
 
 #include <optional>
+#include <utility>
 #include <unordered_map>
 #include <vector>
 
@@ -38,28 +39,26 @@ poly_chord(const FaceGraph& g, typename boost::graph_traits<FaceGraph>::halfedge
   return loop;
 }
 
-/// \ingroup PkgQuadMeshStructureGPOperatorsRef
-/// The GP-operator that collapses the poly-chord through `h` (all steps collapses), checked
-/// by a trial execution; `std::nullopt` if the poly-chord is open or its collapse is not
-/// executable (link condition, singular or feature merges, frozen elements). A
-/// self-intersecting poly-chord crosses faces twice orthogonally, which the paper allows;
-/// since the result of such double visits depends on where the cycle starts, the start is
-/// chosen on a face crossed once, and a few of them are tried. `g` is left unchanged.
-///
-/// Named parameters as for `find_gp_operator()`.
-template <class FaceGraph, class NamedParameters = parameters::Default>
+namespace internal {
+
+// The collapse of the closed poly-chord `loop` (as poly_chord() gives it) as a GP-operator,
+// trial-executed with `finder` (built on the current state of `g`) and left pending on
+// success: the caller reads the changed mesh (the quad-loop reduction counts its patches)
+// and then calls finder.rollback(). `last_failure`, if given, receives the status of the
+// last rejected trial (or `not_realizable` if no start passed the post-evaluation).
+template <class FaceGraph, class Finder>
 std::optional<GP_operator<FaceGraph> >
-poly_chord_collapse_operator(FaceGraph& g, typename boost::graph_traits<FaceGraph>::halfedge_descriptor h,
-                             const NamedParameters& np = parameters::default_values())
+poly_chord_collapse_trial(const FaceGraph& g, Finder& finder,
+                          const std::vector<typename boost::graph_traits<FaceGraph>::halfedge_descriptor>& loop,
+                          GP_execution_status* last_failure = nullptr)
 {
   typedef typename boost::graph_traits<FaceGraph>::face_descriptor face_descriptor;
-  const auto loop = poly_chord(g, h);
+  if(last_failure) *last_failure = GP_execution_status::not_realizable;
   if(loop.empty()) return std::nullopt;
   // Faces crossed once may start the cycle (a start face must not be revisited).
   std::unordered_map<std::size_t, int> crossings;
-  auto fidx = CGAL::get_initialized_face_index_map(std::as_const(g));
+  auto fidx = CGAL::get_initialized_face_index_map(g);
   for(const auto& x : loop) ++crossings[std::size_t(get(fidx, face(x, g)))];
-  GP_operator_finder<FaceGraph, internal::Gp_vpm<FaceGraph, NamedParameters> > finder(g, np);
   const std::size_t n = loop.size();
   int tries = 0;
   for(std::size_t s = 0; s < n && tries < 8; ++s) {
@@ -74,11 +73,37 @@ poly_chord_collapse_operator(FaceGraph& g, typename boost::graph_traits<FaceGrap
     op.predicted_removed_faces = *predicted;
     op.number_of_searches = 0;
     const GP_execution_result r = finder.trial(op.steps, long(*predicted), true);
-    if(!r) continue;
-    finder.rollback();
+    if(!r) {
+      if(last_failure) *last_failure = r.status;
+      continue;
+    }
     return op;
   }
   return std::nullopt;
+}
+
+} // namespace internal
+
+/// \ingroup PkgQuadMeshStructureGPOperatorsRef
+/// The GP-operator that collapses the poly-chord through `h` (all steps collapses), checked
+/// by a trial execution; `std::nullopt` if the poly-chord is open or its collapse is not
+/// executable (link condition, singular or feature merges, frozen elements). A
+/// self-intersecting poly-chord crosses faces twice orthogonally, which the paper allows;
+/// since the result of such double visits depends on where the cycle starts, the start is
+/// chosen on a face crossed once, and a few of them are tried. `g` is left unchanged.
+///
+/// Named parameters as for `find_gp_operator()`.
+template <class FaceGraph, class NamedParameters = parameters::Default>
+std::optional<GP_operator<FaceGraph> >
+poly_chord_collapse_operator(FaceGraph& g, typename boost::graph_traits<FaceGraph>::halfedge_descriptor h,
+                             const NamedParameters& np = parameters::default_values())
+{
+  const auto loop = poly_chord(g, h);
+  if(loop.empty()) return std::nullopt;
+  GP_operator_finder<FaceGraph, internal::Gp_vpm<FaceGraph, NamedParameters> > finder(g, np);
+  auto op = internal::poly_chord_collapse_trial(std::as_const(g), finder, loop);
+  if(op) finder.rollback();
+  return op;
 }
 
 /// \ingroup PkgQuadMeshStructureGPOperatorsRef

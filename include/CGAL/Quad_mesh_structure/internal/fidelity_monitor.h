@@ -10,6 +10,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <array>
+#include <set>
+#include <utility>
 #include <vector>
 #include <cstdint>
 
@@ -121,6 +124,39 @@ public:
     folded_ = reference_.folded_quads();
   }
   void remove(Mesh& m) { m.remove_property_map(uids(m)); }
+  // The monitor of `m`, a mesh that is not the input itself (the optimizer's output, changed
+  // further by the quad-loop reduction): the input's samples (each vertex, edge midpoint and
+  // quad centre once) come from `reference`, whose triangles are its quads in pairs, and
+  // every figure of `m` is measured afresh.
+  struct From_reference {};
+  Fidelity_monitor(const Fidelity_reference<Point>& reference, const Bounds& bounds, Mesh& m, From_reference)
+    : reference_(reference), bounds_(bounds)
+  {
+    limit_ = 0.9 * bounds_.maximum_hausdorff_distance * reference_.diagonal();
+    spacing_ = reference_.diagonal() / 400.;
+    m.template add_property_map<Face_index, std::uint32_t>("f:qms_fidelity_uid", 0);
+    typedef std::array<double, 3> Key;
+    auto key = [](const DPoint& p) { return Key{{p.x(), p.y(), p.z()}}; };
+    std::set<Key> corners;
+    std::set<std::pair<Key, Key> > sides;
+    const std::vector<Triangle>& t = reference_.triangles();
+    for(std::size_t k = 0; k + 1 < t.size(); k += 2) {
+      const std::array<DPoint, 4> q = {{t[k][0], t[k][1], t[k][2], t[k + 1][2]}};
+      samples_.push_back(DPoint((q[0].x() + q[1].x() + q[2].x() + q[3].x()) / 4, (q[0].y() + q[1].y() + q[2].y() + q[3].y()) / 4,
+                                (q[0].z() + q[1].z() + q[2].z() + q[3].z()) / 4));
+      for(int i = 0; i < 4; ++i) {
+        const Key a = key(q[i]), b = key(q[(i + 1) % 4]);
+        if(sides.insert(a < b ? std::make_pair(a, b) : std::make_pair(b, a)).second)
+          samples_.push_back(CGAL::midpoint(q[i], q[(i + 1) % 4]));
+      }
+    }
+    for(std::size_t k = 0; k + 1 < t.size(); k += 2)
+      for(const DPoint& p : {t[k][0], t[k][1], t[k][2], t[k + 1][2]})
+        if(corners.insert(key(p)).second) samples_.push_back(p);
+    owner_.assign(samples_.size(), 0);
+    distance_.assign(samples_.size(), 0.);
+    restart(m);
+  }
 
   const Bounds& bounds() const { return bounds_; }
 
