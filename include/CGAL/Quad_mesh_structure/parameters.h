@@ -12,6 +12,8 @@
 #include <CGAL/Named_function_parameters.h>
 #include <CGAL/boost/graph/named_params_helper.h>
 
+#include <functional>
+
 namespace CGAL {
 namespace Quad_mesh_structure {
 namespace internal_np {
@@ -33,6 +35,9 @@ enum time_limit_t { time_limit };
 enum candidate_score_t { candidate_score };
 enum acceptance_filter_t { acceptance_filter };
 enum stop_policy_t { stop_policy };
+enum collapse_quad_loops_t { collapse_quad_loops };
+enum reference_mesh_t { reference_mesh };
+enum reference_edge_is_feature_t { reference_edge_is_feature };
 } // namespace internal_np
 
 /// \ingroup PkgQuadMeshStructureNamedParameters
@@ -153,6 +158,30 @@ CGAL_QMS_NAMED_PARAMETER(acceptance_filter_t, acceptance_filter)
 /// A model of `BaseComplexOptimizationStop`: asked at every operator boundary whether to end
 /// the run there (`stopped_by` is then `stop_policy`). Default: `No_stop_policy`.
 CGAL_QMS_NAMED_PARAMETER(stop_policy_t, stop_policy)
+
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// `bool`: after helix removal, the quad-loop reduction of `collapse_quad_loops()` (the
+/// paper's FANDISK experiment): poly-chords whose collapse lowers the patch count, merges no
+/// singular vertices, moves none onto a feature line, collapses no feature edge and keeps the
+/// bounds against the input. Default: `false`.
+CGAL_QMS_NAMED_PARAMETER(collapse_quad_loops_t, collapse_quad_loops)
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// The edge flags of `reference_mesh`: a property map with key type `edge_descriptor` of the
+/// reference and value type `bool`, `true` for its feature edges (the crease lines that
+/// feature vertices slide along when smoothed). Default: no feature edge.
+CGAL_QMS_NAMED_PARAMETER(reference_edge_is_feature_t, reference_edge_is_feature_map)
+
+/// \ingroup PkgQuadMeshStructureNamedParameters
+/// The mesh the fidelity bounds are measured against and smoothing projects onto, usually the
+/// original input of an optimization (`collapse_quad_loops()`); it is held by reference and
+/// must outlive the call. Default: the mesh itself, as it is when the call begins.
+template <typename PolygonMesh, typename Base = Default>
+CGAL::Named_function_parameters<std::reference_wrapper<const PolygonMesh>, internal_np::reference_mesh_t, Base>
+reference_mesh(const PolygonMesh& m, const Base& b = Base())
+{
+  return CGAL::Named_function_parameters<std::reference_wrapper<const PolygonMesh>, internal_np::reference_mesh_t, Base>(
+    std::cref(m), b);
+}
 
 #undef CGAL_QMS_NAMED_PARAMETER
 
