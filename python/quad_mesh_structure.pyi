@@ -34,6 +34,7 @@ def optimize(
     repair: Optional[bool] = None,
     feature_angle: Optional[float] = None,
     allow_singularity_merges: Optional[bool] = None,
+    collapse_quad_loops: Optional[bool] = None,
     smoothing_iterations: Optional[int] = None,
     seed: Optional[int] = None,
     max_operations: Optional[int] = None,

@@ -53,6 +53,7 @@ struct Optimize_options
   std::optional<double> min_face_ratio;
   unsigned starts = 1;
   double time_limit = std::numeric_limits<double>::infinity();
+  bool collapse_quad_loops = false;
 };
 
 // A value as given on the command line or by Python, before it is stored.
@@ -85,6 +86,9 @@ inline const std::vector<Option_spec>& optimize_option_specs()
      [](O& o, const V& v) { o.feature_angle = v.number; }},
     {"allow-singularity-merges", Option_kind::flag, "let operators merge singular vertices",
      [](O& o, const V& v) { o.allow_singularity_merges = v.flag; }},
+    {"collapse-quad-loops", Option_kind::flag,
+     "after helix removal, collapse the quad loops that lower the patch count within the bounds (merging no singular vertex, collapsing no feature edge)",
+     [](O& o, const V& v) { o.collapse_quad_loops = v.flag; }},
     {"smoothing-iterations", Option_kind::count, "tangential smoothing iterations after each operator (default 2)",
      [](O& o, const V& v) { o.smoothing_iterations = unsigned(v.count); }},
     {"seed", Option_kind::count, "random seed (default 0)",
@@ -184,6 +188,7 @@ Optimize_result run_optimize(Mesh& m, Edge_flags efm, const Optimize_options& o,
   r.report = QMS::optimize_base_complex(m,
     QMS::parameters::edge_is_feature_map(efm,
     QMS::parameters::allow_singularity_merges(o.allow_singularity_merges,
+    QMS::parameters::collapse_quad_loops(o.collapse_quad_loops,
     QMS::parameters::number_of_smoothing_iterations(o.smoothing_iterations,
     QMS::parameters::maximum_number_of_operations(o.max_operations,
     QMS::parameters::face_loss_weight(o.face_loss_weight,
@@ -196,7 +201,7 @@ Optimize_result run_optimize(Mesh& m, Edge_flags efm, const Optimize_options& o,
     QMS::parameters::maximum_hausdorff_distance(o.max_hausdorff,
     QMS::parameters::number_of_starts(o.starts,
     QMS::parameters::time_limit(o.time_limit,
-    CGAL::parameters::random_seed(o.seed).visitor(std::ref(visitor)))))))))))))))));
+    CGAL::parameters::random_seed(o.seed).visitor(std::ref(visitor))))))))))))))))));
   r.hausdorff_relative = r.report.output_fidelity.hausdorff_relative;
   r.jacobian = QMS::scaled_jacobian_statistics(m);
   return r;

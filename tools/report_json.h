@@ -94,6 +94,10 @@ inline Json optimize_json(const Optimize_result& r, bool with_features)
   j["rounds"] = rep.rounds;
   j["candidates_evaluated"] = rep.candidates_evaluated;
   j["refinement_levels"] = rep.refinement_levels;
+  if(rep.quad_loop_reduction)
+    j["quad_loop_reduction"] = {{"collapses", rep.quad_loops_collapsed},
+                                {"faces_before", rep.faces_before_quad_loops},
+                                {"patches_before", rep.patches_before_quad_loops}};
   j["seconds"] = json_number(rep.seconds);
   j["seconds_by_phase"] = {{"detection", json_number(rep.seconds_detection)},
                            {"search", json_number(rep.seconds_search)},

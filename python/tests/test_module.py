@@ -152,7 +152,7 @@ def test_every_cli_option_is_a_keyword_and_in_the_stubs(cli, tmp_path):
     assert not set(q.OPTIMIZE_OPTIONS) & {"json", "quiet"}
     # The CLI knows each name with '-': it parses the options before it reads the (missing)
     # input, so a known option ends with exit 2 (unreadable file), an unknown one with 64.
-    flags = {"repair", "allow_singularity_merges", "no_coarsening", "unbounded"}
+    flags = {"repair", "allow_singularity_merges", "collapse_quad_loops", "no_coarsening", "unbounded"}
     for name in q.OPTIMIZE_OPTIONS:
         arg = ["--" + name.replace("_", "-")] + ([] if name in flags else ["1"])
         r = subprocess.run([cli, "optimize", str(tmp_path / "missing.off"), str(tmp_path / "o.off"), *arg],

@@ -189,6 +189,28 @@ TEST(QuadLoopReduction, TheLoopBetweenTwoMisalignedBumpsIsCollapsed)
   expect_invariants(input, input, input_features, m, efm, r);
 }
 
+// The optimizer's named parameter collapse_quad_loops(true): helix removal, then the same
+// reduction against the input; without it the report has no reduction.
+TEST(QuadLoopReduction, TheOptimizerRunsItWhenAsked)
+{
+  Mesh m;
+  make_two_bumps(m);
+  Mesh plain = m;
+  const auto without = QMS::optimize_base_complex(plain, QMS::parameters::number_of_smoothing_iterations(0u));
+  EXPECT_FALSE(without.quad_loop_reduction);
+  EXPECT_EQ(without.quad_loops_collapsed, 0u);
+  const auto r = QMS::optimize_base_complex(m, QMS::parameters::collapse_quad_loops(true,
+                   QMS::parameters::number_of_smoothing_iterations(0u)));
+  EXPECT_TRUE(r.quad_loop_reduction);
+  EXPECT_GE(r.quad_loops_collapsed, 1u);
+  EXPECT_EQ(short_edges(m, 0.05), 0u) << "the thin loop is still there";
+  EXPECT_EQ(r.patches_before_quad_loops, without.output.base_complex.number_of_patches);
+  EXPECT_LT(r.output.base_complex.number_of_patches, r.patches_before_quad_loops);
+  EXPECT_EQ(r.output.base_complex.number_of_patches, patches(m));
+  EXPECT_EQ(r.output.faces, m.number_of_faces());
+  EXPECT_LE(r.output_fidelity.hausdorff_relative, 0.01);
+}
+
 TEST(QuadLoopReduction, ALoopAcrossFeatureEdgesStays)
 {
   // With the box's creases as features, the thin loop crosses two of them (its edges on the

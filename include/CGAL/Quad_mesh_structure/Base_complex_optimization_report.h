@@ -76,6 +76,10 @@ struct Base_complex_optimization_report
   unsigned starts = 1;
   /// the seed of the returned run (`random_seed` itself with one start)
   std::uint32_t seed = 0;
+  /// with `collapse_quad_loops(true)`: the quad-loop reduction ran after helix removal
+  bool quad_loop_reduction = false;
+  /// the poly-chords it collapsed, and the mesh's quads and patches before it (after helix removal)
+  std::size_t quad_loops_collapsed = 0, faces_before_quad_loops = 0, patches_before_quad_loops = 0;
   /// \var output
   /// the figures of the returned mesh
   /// \var output_q_helices

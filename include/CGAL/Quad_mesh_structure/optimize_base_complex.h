@@ -10,6 +10,7 @@
 #include <CGAL/Quad_mesh_structure/Base_complex_optimization_visitor_base.h>
 #include <CGAL/Quad_mesh_structure/Fidelity_bounds_filter.h>
 #include <CGAL/Quad_mesh_structure/Patch_gain_score.h>
+#include <CGAL/Quad_mesh_structure/collapse_quad_loops.h>
 #include <CGAL/Quad_mesh_structure/internal/optimizer/multiple_starts.h>
 #include <CGAL/Quad_mesh_structure/internal/optimizer/optimization_run.h>
 #include <CGAL/Quad_mesh_structure/internal/optimizer/uniform_refinement_run.h>
@@ -199,6 +200,14 @@ Base_complex_optimization_report optimize_one_level(CGAL::Surface_mesh<Point>& p
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{no limit}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{collapse_quad_loops}
+///     \cgalParamDescription{after helix removal, the quad-loop reduction of `collapse_quad_loops()`
+///       against the input: poly-chords whose collapse merges no singular vertices, moves none
+///       onto a feature line, collapses no feature edge and lowers the patch count within the
+///       bounds, the most patches removed per quad first (`quad_loops_collapsed` in the report)}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{`false`}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{candidate_score}
 ///     \cgalParamDescription{how candidates are ranked and which are worth applying (see
 ///       `BaseComplexOptimizationScore`); called on the threads, so it must be safe to call at once}
@@ -232,9 +241,51 @@ template <class Point, class NamedParameters = parameters::Default>
 Base_complex_optimization_report optimize_base_complex(CGAL::Surface_mesh<Point>& pm,
                                                        const NamedParameters& np = parameters::default_values())
 {
-  const unsigned starts = CGAL::parameters::choose_parameter(
-    CGAL::parameters::get_parameter(np, internal_np::number_of_starts), 1u);
-  return starts <= 1 ? internal::optimize_single_start(pm, np) : internal::optimize_with_starts(pm, np);
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typedef CGAL::Surface_mesh<Point> Mesh;
+  typedef typename Mesh::Edge_index Edge_index;
+  typedef typename Mesh::Vertex_index Vertex_index;
+  const unsigned starts = choose_parameter(get_parameter(np, internal_np::number_of_starts), 1u);
+  auto helix_removal = [&]() {
+    return starts <= 1 ? internal::optimize_single_start(pm, np) : internal::optimize_with_starts(pm, np);
+  };
+  if(!choose_parameter(get_parameter(np, internal_np::collapse_quad_loops), false))
+    return helix_removal();
+  // The quad-loop reduction (after helix removal) keeps the bounds against the input itself.
+  internal::check_and_collect_garbage(pm);
+  const Mesh input = pm;
+  auto features = choose_parameter(get_parameter(np, internal_np::edge_is_feature),
+                                   CGAL::Constant_property_map<Edge_index, bool>(false));
+  auto constrained = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
+                                      CGAL::Constant_property_map<Vertex_index, bool>(false));
+  std::vector<char> input_feature(input.number_of_edges(), 0);
+  for(Edge_index e : input.edges()) input_feature[std::size_t(e)] = get(features, e) ? 1 : 0;
+  Base_complex_optimization_report r = helix_removal();
+  const auto bounds = internal::fidelity_bounds_of<Point>(np);
+  const Quad_loop_reduction_report loops = collapse_quad_loops(pm,
+    parameters::reference_mesh(input,
+      parameters::reference_edge_is_feature_map(internal::Flag_map<Edge_index>{&input_feature},
+        parameters::edge_is_feature_map(features,
+          parameters::minimum_number_of_faces(internal::minimum_faces_of(np, input.number_of_faces()),
+            parameters::number_of_smoothing_iterations(
+              choose_parameter(get_parameter(np, internal_np::number_of_smoothing_iterations), 2u),
+              parameters::respect_fidelity_bounds(bounds.enabled,
+                parameters::maximum_size_growth(bounds.maximum_size_growth,
+                  parameters::maximum_hausdorff_distance(bounds.maximum_hausdorff_distance,
+                    CGAL::parameters::vertex_is_constrained_map(constrained))))))))));
+  r.quad_loop_reduction = true;
+  r.quad_loops_collapsed = loops.collapses;
+  r.faces_before_quad_loops = r.output.faces;
+  r.patches_before_quad_loops = r.output.base_complex.number_of_patches;
+  if(loops.collapses > 0) {
+    r.output = compute_quad_mesh_statistics(pm, parameters::edge_is_feature_map(features));
+    r.output_q_helices = detect_q_helices(pm).helices.size();
+    r.output_fidelity = loops.fidelity_after;
+    r.trajectory.push_back({r.operations, pm.number_of_faces(), r.output.base_complex.number_of_patches});
+  }
+  r.seconds += loops.seconds;
+  return r;
 }
 
 } // namespace Quad_mesh_structure
