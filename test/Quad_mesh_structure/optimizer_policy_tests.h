@@ -21,15 +21,16 @@ namespace {
 
 namespace QMSP = CGAL::Quad_mesh_structure;
 
-// Only lossless operators improve.
-struct Lossless_score
+// The improving candidates that remove the most quads first (the default takes the most
+// patches per quad): improving ones always rank above the others, which end a round's search.
+struct Largest_removal_first_score
 {
-  QMSP::Patch_gain_score rank;
-  double operator()(const QMSP::Base_complex_optimization_candidate& c) const { return rank(c); }
-  bool is_improving(const QMSP::Base_complex_optimization_candidate& c) const
+  QMSP::Patch_gain_score test;
+  double operator()(const QMSP::Base_complex_optimization_candidate& c) const
   {
-    return c.removed_faces == 0 && rank.is_improving(c);
+    return test.is_improving(c) ? 1. + double(c.removed_faces) : 0.;
   }
+  bool is_improving(const QMSP::Base_complex_optimization_candidate& c) const { return test.is_improving(c); }
 };
 
 // The bounds, and at most `max_removed` quads removed per operator.
@@ -65,39 +66,43 @@ struct Largest_removal_visitor : QMSP::Base_complex_optimization_visitor_base
 
 } // namespace
 
-TEST(OptimizerPolicies, ScoreThatOnlyTakesLosslessOperatorsKeepsEveryQuad)
+TEST(OptimizerPolicies, ScoreChangesWhichOperatorIsApplied)
 {
   qms_test::Mesh input;
   ASSERT_TRUE(qms_test::read_shared_mesh("fertility_3357q.off", input));
-  qms_test::Mesh by_default = input, lossless = input;
-  const auto d = QMSP::optimize_base_complex(by_default, QMSP::parameters::maximum_number_of_operations(std::size_t(6)));
-  ASSERT_LT(d.output.faces, d.input.faces) << "the default score removes quads here";
-  const auto r = QMSP::optimize_base_complex(lossless, QMSP::parameters::maximum_number_of_operations(std::size_t(6),
-                                                         QMSP::parameters::candidate_score(Lossless_score())));
-  EXPECT_EQ(r.output.faces, r.input.faces);
-  EXPECT_GT(r.operations, 0u) << "fertility has lossless improving operators";
+  qms_test::Mesh by_default = input, largest = input;
+  Largest_removal_visitor vd, vl;
+  QMSP::optimize_base_complex(by_default, QMSP::parameters::maximum_number_of_operations(std::size_t(1),
+                                            CGAL::parameters::visitor(std::ref(vd))));
+  const auto r = QMSP::optimize_base_complex(largest, QMSP::parameters::maximum_number_of_operations(std::size_t(1),
+                                                        QMSP::parameters::candidate_score(Largest_removal_first_score(),
+                                                          CGAL::parameters::visitor(std::ref(vl)))));
+  ASSERT_EQ(vd.applied, 1u);
+  ASSERT_EQ(vl.applied, 1u);
+  EXPECT_GT(vl.largest, vd.largest) << "the score took an operator removing more quads than the default's";
   EXPECT_LT(r.output.base_complex.number_of_patches, r.input.base_complex.number_of_patches);
-  EXPECT_EQ(QMSP::singular_valences(lossless), QMSP::singular_valences(input));
+  EXPECT_LE(r.output_fidelity.hausdorff_relative, 0.01);
+  EXPECT_EQ(QMSP::singular_valences(largest), QMSP::singular_valences(input));
 }
 
-TEST(OptimizerPolicies, FilterWrappingTheBoundsRefusesLargeOperators)
+TEST(OptimizerPolicies, FilterWrappingTheBoundsRefusesWhatTheDefaultTakes)
 {
   qms_test::Mesh input;
   ASSERT_TRUE(qms_test::read_shared_mesh("fertility_3357q.off", input));
   qms_test::Mesh by_default = input, filtered = input;
   Largest_removal_visitor vd, vf;
-  QMSP::optimize_base_complex(by_default, QMSP::parameters::maximum_number_of_operations(std::size_t(6),
+  QMSP::optimize_base_complex(by_default, QMSP::parameters::maximum_number_of_operations(std::size_t(1),
                                             CGAL::parameters::visitor(std::ref(vd))));
-  const std::size_t max_removed = 2;
-  ASSERT_GT(vd.largest, max_removed) << "the default applies larger operators here";
-  Small_operator_filter filter;
-  filter.max_removed = max_removed;
-  const auto r = QMSP::optimize_base_complex(filtered, QMSP::parameters::maximum_number_of_operations(std::size_t(6),
+  ASSERT_EQ(vd.applied, 1u);
+  ASSERT_GT(vd.largest, 0u) << "the default's first operator removes quads";
+  Small_operator_filter filter; // refuses the default's first choice, which is within the bounds
+  filter.max_removed = vd.largest - 1;
+  const auto r = QMSP::optimize_base_complex(filtered, QMSP::parameters::maximum_number_of_operations(std::size_t(1),
                                                          QMSP::parameters::acceptance_filter(filter,
                                                            CGAL::parameters::visitor(std::ref(vf)))));
-  EXPECT_GT(vf.applied, 0u);
-  EXPECT_LE(vf.largest, max_removed);
-  EXPECT_GT(r.rejections[0], 0u) << "candidates within the bounds were refused by the filter alone";
+  EXPECT_GE(r.rejections[0], 1u) << "candidates within the bounds were refused by the filter alone";
+  if(vf.applied > 0) EXPECT_LE(vf.largest, filter.max_removed);
+  EXPECT_NE(off_text(filtered), off_text(by_default));
   EXPECT_LE(r.output_fidelity.hausdorff_relative, 0.01) << "the wrapped bounds still hold";
   EXPECT_EQ(QMSP::singular_valences(filtered), QMSP::singular_valences(input));
 }

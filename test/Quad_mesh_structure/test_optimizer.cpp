@@ -1250,3 +1250,6 @@ TEST(UniformRefinement, OpenSubdividedCubeKeepsItsBoundary)
 
 // The score, acceptance filter and stop policies (in this translation unit).
 #include "optimizer_policy_tests.h"
+
+// The quad-loop reduction, alone and after helix removal (in this translation unit).
+#include "optimizer_quad_loop_tests.h"

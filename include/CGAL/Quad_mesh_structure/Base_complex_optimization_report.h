@@ -78,8 +78,12 @@ struct Base_complex_optimization_report
   std::uint32_t seed = 0;
   /// with `collapse_quad_loops(true)`: the quad-loop reduction ran after helix removal
   bool quad_loop_reduction = false;
-  /// the poly-chords it collapsed, and the mesh's quads and patches before it (after helix removal)
-  std::size_t quad_loops_collapsed = 0, faces_before_quad_loops = 0, patches_before_quad_loops = 0;
+  /// the poly-chords it collapsed
+  std::size_t quad_loops_collapsed = 0;
+  /// the quads before it (after helix removal)
+  std::size_t faces_before_quad_loops = 0;
+  /// the base-complex patches before it (after helix removal)
+  std::size_t patches_before_quad_loops = 0;
   /// \var output
   /// the figures of the returned mesh
   /// \var output_q_helices

@@ -18,6 +18,7 @@ struct Patch_gain_score
   /// patches a removed quad costs in the improvement test
   double face_loss_weight = 0;
 
+  /// The score with `face_loss_weight`.
   Patch_gain_score(double face_loss_weight = 0) : face_loss_weight(face_loss_weight) {}
 
   /// The rank of `c`: higher is tried first.

@@ -145,23 +145,6 @@ Quad_loop_settings quad_loop_settings(const NamedParameters& np)
   return s;
 }
 
-// The quad floor as the optimizer states it: `minimum_number_of_faces` alone if only it is
-// given, otherwise the larger of it and `minimum_face_ratio` (default 0.7) of the reference's
-// quads while the bounds are on.
-template <class NamedParameters>
-std::size_t quad_loop_floor(const NamedParameters& np, std::size_t reference_faces)
-{
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  const std::size_t given = choose_parameter(get_parameter(np, internal_np::minimum_number_of_faces), std::size_t(0));
-  const bool has_given = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::minimum_number_of_faces_t>::value;
-  const bool has_ratio = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::minimum_face_ratio_t>::value;
-  if((has_given && !has_ratio) || !choose_parameter(get_parameter(np, internal_np::respect_fidelity_bounds), true))
-    return given;
-  const double ratio = choose_parameter(get_parameter(np, internal_np::minimum_face_ratio), 0.7);
-  return (std::max)(given, std::size_t(std::ceil((std::max)(0., ratio) * double(reference_faces) - 1e-9)));
-}
-
 // The greedy of collapse_quad_loops() on `pm` (garbage-collected, all quads), which carries
 // the flags in the properties "e:qms_loop_feature" and "v:qms_loop_constrained".
 template <class Point>
@@ -753,7 +736,7 @@ Quad_loop_reduction_report collapse_quad_loops(CGAL::Surface_mesh<Point>& pm,
     reference = own.get();
   }
   const Fidelity_reference<Point> fidelity_reference(*reference);
-  const std::size_t floor = internal::quad_loop_floor(np, reference->number_of_faces());
+  const std::size_t floor = internal::minimum_faces_of(np, reference->number_of_faces());
   // The creases of the reference. Without them (a reference given without its features while
   // pm has some), pm's feature vertices stay where they are: projected onto no crease, they
   // would land on the boundary or anywhere on the surface.

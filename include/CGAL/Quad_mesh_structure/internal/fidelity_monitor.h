@@ -4,9 +4,11 @@
 #ifndef CGAL_QUAD_MESH_STRUCTURE_INTERNAL_FIDELITY_MONITOR_H
 #define CGAL_QUAD_MESH_STRUCTURE_INTERNAL_FIDELITY_MONITOR_H
 
+#include <CGAL/Quad_mesh_structure/parameters.h>
 #include <CGAL/Quad_mesh_structure/quad_mesh_fidelity.h>
 
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/named_params_helper.h>
 
 #include <algorithm>
 #include <cmath>
@@ -310,6 +312,35 @@ private:
   std::uint32_t next_uid_ = 0;
   std::size_t folded_ = 0;
 };
+
+// The quad floor: `minimum_number_of_faces` alone if only it is given, otherwise the larger of
+// it and `minimum_face_ratio` of the input's quads (while the bounds are on). With
+// fidelity_bounds_of(), what the optimizer and the quad-loop reduction read of the bounds.
+template <class NamedParameters>
+std::size_t minimum_faces_of(const NamedParameters& np, std::size_t input_faces)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const std::size_t given = choose_parameter(get_parameter(np, internal_np::minimum_number_of_faces), std::size_t(0));
+  const bool has_given = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::minimum_number_of_faces_t>::value;
+  const bool has_ratio = !CGAL::parameters::is_default_parameter<NamedParameters, internal_np::minimum_face_ratio_t>::value;
+  if((has_given && !has_ratio) || !choose_parameter(get_parameter(np, internal_np::respect_fidelity_bounds), true))
+    return given;
+  const double ratio = choose_parameter(get_parameter(np, internal_np::minimum_face_ratio), 0.7);
+  return (std::max)(given, std::size_t(std::ceil((std::max)(0., ratio) * double(input_faces) - 1e-9)));
+}
+
+template <class Point, class NamedParameters>
+typename Fidelity_monitor<Point>::Bounds fidelity_bounds_of(const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  typename Fidelity_monitor<Point>::Bounds b;
+  b.enabled = choose_parameter(get_parameter(np, internal_np::respect_fidelity_bounds), true);
+  b.maximum_size_growth = choose_parameter(get_parameter(np, internal_np::maximum_size_growth), 4.0);
+  b.maximum_hausdorff_distance = choose_parameter(get_parameter(np, internal_np::maximum_hausdorff_distance), 0.01);
+  return b;
+}
 
 } // namespace internal
 } // namespace Quad_mesh_structure

@@ -2,6 +2,7 @@
 // helix removal (valid all-quad mesh, Euler characteristic, the singular vertices and their
 // valences, no feature edge collapsed, never more patches, the bounds checked whole and
 // independently), a synthetic mesh where one known loop must go, and bad input.
+// Included by test_optimizer.cpp: one translation unit for the optimizer's instantiations.
 #include "qms_test_support.h"
 
 #include <CGAL/Quad_mesh_structure/collapse_quad_loops.h>
@@ -25,7 +26,7 @@ using qms_test::Mesh;
 typedef K::Point_3 Point;
 typedef Mesh::Property_map<Mesh::Edge_index, bool> Edge_flags;
 
-namespace {
+namespace quad_loop_tests {
 
 // The surface of a union of grid cells (x cells with boundaries xs, ...), one quad per cell
 // side between a filled and an empty cell, faces outwards.
@@ -166,7 +167,8 @@ void helix_removal_then_loops(const std::string& name, double feature_angle)
   std::cout << name << ": " << r.faces_before << " -> " << r.faces_after << " quads, " << describe(r) << "\n";
 }
 
-} // namespace
+} // namespace quad_loop_tests
+using namespace quad_loop_tests;
 
 TEST(QuadLoopReduction, TheLoopBetweenTwoMisalignedBumpsIsCollapsed)
 {
