@@ -1,7 +1,7 @@
 // The optimizer's policies (issue 27): a user's score, acceptance filter and stop policy,
 // passed as named parameters, change what it does; each test also runs the defaults, so that
 // it fails if a policy were ignored.
-// Included by test_optimizer.cpp after optimizer_stop_tests.h (whose off_text() it uses): one
+// Included by test_optimizer_modes.cpp after optimizer_stop_tests.h (whose off_text() it uses): one
 // translation unit for the optimizer's instantiations.
 #include "qms_test_support.h"
 

@@ -2,7 +2,7 @@
 // helix removal (valid all-quad mesh, Euler characteristic, the singular vertices and their
 // valences, no feature edge collapsed, never more patches, the bounds checked whole and
 // independently), a synthetic mesh where one known loop must go, and bad input.
-// Included by test_optimizer.cpp: one translation unit for the optimizer's instantiations.
+// Included by test_optimizer_modes.cpp (one translation unit for the optimizer's modes).
 #include "qms_test_support.h"
 
 #include <CGAL/Quad_mesh_structure/collapse_quad_loops.h>

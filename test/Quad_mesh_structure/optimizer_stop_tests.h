@@ -2,7 +2,7 @@
 // parameter end a run at an operator boundary with the best state so far, finished as usual:
 // a valid all-quad mesh within the fidelity bounds, with the stop reason in the report. Both
 // with one start and with several (number_of_starts).
-// Included by test_optimizer.cpp: one translation unit for the optimizer's tests, since each
+// Included by test_optimizer_modes.cpp: one translation unit for these modes, since each
 // instantiation of the optimizer costs minutes of compilation under the sanitizers.
 #include "qms_test_support.h"
 

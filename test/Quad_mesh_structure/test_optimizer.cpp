@@ -1244,12 +1244,3 @@ TEST(UniformRefinement, OpenSubdividedCubeKeepsItsBoundary)
   std::cout << "  open cube: " << rc.input.base_complex.number_of_patches << " -> "
             << rc.output.base_complex.number_of_patches << " patches, subdivided alike\n";
 }
-
-// Stopping a run: the visitor's stop_requested() and time_limit (in this translation unit).
-#include "optimizer_stop_tests.h"
-
-// The score, acceptance filter and stop policies (in this translation unit).
-#include "optimizer_policy_tests.h"
-
-// The quad-loop reduction, alone and after helix removal (in this translation unit).
-#include "optimizer_quad_loop_tests.h"
