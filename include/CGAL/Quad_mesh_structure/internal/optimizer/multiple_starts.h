@@ -75,13 +75,8 @@ Base_complex_optimization_report optimize_with_starts(CGAL::Surface_mesh<Point>&
     (std::max)(1u, unsigned(choose_parameter(get_parameter(np, internal_np::number_of_threads), 1u)));
   // The starts run on copies with the user's flags as plain flags (the user's maps and visitor
   // are pm's; they follow the winner's run on pm below, which repeats the winning start).
-  auto user_features = choose_parameter(get_parameter(np, internal_np::edge_is_feature),
-                                        CGAL::Constant_property_map<Edge_index, bool>(false));
-  auto user_constrained = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
-                                           CGAL::Constant_property_map<Vertex_index, bool>(false));
-  std::vector<char> feature(pm.number_of_edges()), constrained(pm.number_of_vertices());
-  for(Edge_index e : pm.edges()) feature[std::size_t(e)] = get(user_features, e) ? 1 : 0;
-  for(Vertex_index v : pm.vertices()) constrained[std::size_t(v)] = get(user_constrained, v) ? 1 : 0;
+  std::vector<char> feature, constrained;
+  user_flags(pm, np, feature, constrained);
   auto start_seed = [seed](unsigned k) { return k == 0 ? seed : seed + std::uint32_t(k) * 0x9e3779b9u; };
   std::vector<Base_complex_optimization_report> reports(starts);
   // The starts' stop: set by this thread, which polls the user's visitor and the clock while

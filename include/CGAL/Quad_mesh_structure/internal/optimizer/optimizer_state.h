@@ -74,6 +74,23 @@ bool same_connectivity(const Mesh& a, const Mesh& b)
   return true;
 }
 
+// The user's feature and constrained flags of `pm` (named parameters `edge_is_feature_map`,
+// `vertex_is_constrained_map`) as plain flags by element index, for runs on copies of `pm`.
+template <class Mesh, class NamedParameters>
+void user_flags(const Mesh& pm, const NamedParameters& np, std::vector<char>& feature, std::vector<char>& constrained)
+{
+  auto user_features = CGAL::parameters::choose_parameter(
+    CGAL::parameters::get_parameter(np, internal_np::edge_is_feature),
+    CGAL::Constant_property_map<typename Mesh::Edge_index, bool>(false));
+  auto user_constrained = CGAL::parameters::choose_parameter(
+    CGAL::parameters::get_parameter(np, CGAL::internal_np::vertex_is_constrained),
+    CGAL::Constant_property_map<typename Mesh::Vertex_index, bool>(false));
+  feature.assign(pm.number_of_edges(), 0);
+  constrained.assign(pm.number_of_vertices(), 0);
+  for(auto e : pm.edges()) feature[std::size_t(e)] = get(user_features, e) ? 1 : 0;
+  for(auto v : pm.vertices()) constrained[std::size_t(v)] = get(user_constrained, v) ? 1 : 0;
+}
+
 // The optimizer's own properties of `pm` for one run: the user's feature and constrained
 // flags, and, with a user's vertex_point_map, the user's positions in pm's points (pm's own
 // points wait in a property). give_back() hands the results to the user's maps and removes

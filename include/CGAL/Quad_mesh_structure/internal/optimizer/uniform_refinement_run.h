@@ -101,17 +101,14 @@ Base_complex_optimization_report optimize_single_start(CGAL::Surface_mesh<Point>
     check_and_collect_garbage(pm);
     auto user_features = choose_parameter(get_parameter(np, internal_np::edge_is_feature),
                                           CGAL::Constant_property_map<Edge_index, bool>(false));
-    auto user_constrained = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_is_constrained),
-                                             CGAL::Constant_property_map<Vertex_index, bool>(false));
     const bool coarsen = choose_parameter(get_parameter(np, internal_np::coarsen_uniform_refinements), true);
     const std::size_t min_faces = minimum_faces_of(np, pm.number_of_faces());
     const unsigned int smoothing =
       choose_parameter(get_parameter(np, internal_np::number_of_smoothing_iterations), 2u);
 
     // The coarsest mesh the input uniformly refines (each level a quarter of the faces).
-    std::vector<char> feature(pm.number_of_edges()), constrained(pm.number_of_vertices());
-    for(Edge_index e : pm.edges()) feature[std::size_t(e)] = get(user_features, e) ? 1 : 0;
-    for(Vertex_index v : pm.vertices()) constrained[std::size_t(v)] = get(user_constrained, v) ? 1 : 0;
+    std::vector<char> feature, constrained;
+    user_flags(pm, np, feature, constrained);
     std::deque<Uniform_coarsening<Point> > levels; // deque: push_back keeps references
     for(const Mesh* fine = &pm; coarsen;) {
       Uniform_coarsening<Point> c;
