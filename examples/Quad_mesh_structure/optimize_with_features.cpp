@@ -14,13 +14,13 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
-#include <CGAL/Quad_mesh_structure/generators.h>
 #include <CGAL/Quad_mesh_structure/optimize_base_complex.h>
 #include <CGAL/Quad_mesh_structure/quad_mesh_statistics.h>
-#include <CGAL/Quad_mesh_structure/read_quad_mesh.h>
 #include <CGAL/Quad_mesh_structure/singular_vertices.h>
 
 #include <CGAL/Polygon_mesh_processing/detect_features.h>
+
+#include "example_input.h"
 
 #include <algorithm>
 #include <cmath>
@@ -38,17 +38,11 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 int main(int argc, char** argv)
 {
   Mesh mesh;
-  if(argc < 2) {
-    QMS::make_quad_cube(8, mesh, /*band_shift=*/1);
-    std::cout << "generated: 8-per-side cube, side band glued with a shift of 1\n";
-  } else {
-    const QMS::Mesh_check check = QMS::read_quad_mesh(argv[1], mesh);
-    if(!check) {
-      std::cerr << argv[1] << ": " << check.message << "\n";
-      return 2;
-    }
-    std::cout << argv[1] << "\n";
-  }
+  const Example_input input = read_example_input(argc, argv, mesh);
+  if(input == Example_input::unreadable)
+    return 2;
+  std::cout << (input == Example_input::generated_cube ? "generated: 8-per-side cube, side band glued with a shift of 1"
+                                                       : argv[1]) << "\n";
   const double angle = argc > 2 ? std::atof(argv[2]) : 60.;
 
   // 1. Feature edges as a Surface_mesh property: the optimizer updates it in place (edges

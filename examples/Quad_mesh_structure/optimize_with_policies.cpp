@@ -15,10 +15,10 @@
 #include <CGAL/Quad_mesh_structure/Base_complex_optimization_stop.h>
 #include <CGAL/Quad_mesh_structure/Fidelity_bounds_filter.h>
 #include <CGAL/Quad_mesh_structure/Patch_gain_score.h>
-#include <CGAL/Quad_mesh_structure/generators.h>
 #include <CGAL/Quad_mesh_structure/optimize_base_complex.h>
-#include <CGAL/Quad_mesh_structure/read_quad_mesh.h>
 #include <CGAL/Quad_mesh_structure/singular_vertices.h>
+
+#include "example_input.h"
 
 #include <iostream>
 
@@ -62,16 +62,10 @@ struct Halved_stop
 int main(int argc, char** argv)
 {
   Mesh mesh;
-  const bool generated = argc < 2;
-  if(generated) {
-    QMS::make_quad_cube(8, mesh, /*band_shift=*/1);
-  } else {
-    const QMS::Mesh_check check = QMS::read_quad_mesh(argv[1], mesh);
-    if(!check) {
-      std::cerr << argv[1] << ": " << check.message << "\n";
-      return 2;
-    }
-  }
+  const Example_input input = read_example_input(argc, argv, mesh);
+  if(input == Example_input::unreadable)
+    return 2;
+  const bool generated = input == Example_input::generated_cube;
   const auto valences = QMS::singular_valences(mesh);
   const std::size_t max_steps = 64;
   // (The generated cube's sheared band cuts its corners: its distance bound is lifted.)

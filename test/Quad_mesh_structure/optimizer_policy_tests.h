@@ -64,20 +64,27 @@ struct Largest_removal_visitor : QMSP::Base_complex_optimization_visitor_base
   }
 };
 
+// Fertility and the default's first operator on it (in `by_default`, with its visitor `vd`).
+void first_default_operator_on_fertility(qms_test::Mesh& input, qms_test::Mesh& by_default, Largest_removal_visitor& vd)
+{
+  ASSERT_TRUE(qms_test::read_shared_mesh("fertility_3357q.off", input));
+  by_default = input;
+  QMSP::optimize_base_complex(by_default, QMSP::parameters::maximum_number_of_operations(std::size_t(1),
+                                            CGAL::parameters::visitor(std::ref(vd))));
+  ASSERT_EQ(vd.applied, 1u);
+}
+
 } // namespace
 
 TEST(OptimizerPolicies, ScoreChangesWhichOperatorIsApplied)
 {
-  qms_test::Mesh input;
-  ASSERT_TRUE(qms_test::read_shared_mesh("fertility_3357q.off", input));
-  qms_test::Mesh by_default = input, largest = input;
+  qms_test::Mesh input, by_default;
   Largest_removal_visitor vd, vl;
-  QMSP::optimize_base_complex(by_default, QMSP::parameters::maximum_number_of_operations(std::size_t(1),
-                                            CGAL::parameters::visitor(std::ref(vd))));
+  ASSERT_NO_FATAL_FAILURE(first_default_operator_on_fertility(input, by_default, vd));
+  qms_test::Mesh largest = input;
   const auto r = QMSP::optimize_base_complex(largest, QMSP::parameters::maximum_number_of_operations(std::size_t(1),
                                                         QMSP::parameters::candidate_score(Largest_removal_first_score(),
                                                           CGAL::parameters::visitor(std::ref(vl)))));
-  ASSERT_EQ(vd.applied, 1u);
   ASSERT_EQ(vl.applied, 1u);
   EXPECT_GT(vl.largest, vd.largest) << "the score took an operator removing more quads than the default's";
   EXPECT_LT(r.output.base_complex.number_of_patches, r.input.base_complex.number_of_patches);
@@ -87,13 +94,10 @@ TEST(OptimizerPolicies, ScoreChangesWhichOperatorIsApplied)
 
 TEST(OptimizerPolicies, FilterWrappingTheBoundsRefusesWhatTheDefaultTakes)
 {
-  qms_test::Mesh input;
-  ASSERT_TRUE(qms_test::read_shared_mesh("fertility_3357q.off", input));
-  qms_test::Mesh by_default = input, filtered = input;
+  qms_test::Mesh input, by_default;
   Largest_removal_visitor vd, vf;
-  QMSP::optimize_base_complex(by_default, QMSP::parameters::maximum_number_of_operations(std::size_t(1),
-                                            CGAL::parameters::visitor(std::ref(vd))));
-  ASSERT_EQ(vd.applied, 1u);
+  ASSERT_NO_FATAL_FAILURE(first_default_operator_on_fertility(input, by_default, vd));
+  qms_test::Mesh filtered = input;
   ASSERT_GT(vd.largest, 0u) << "the default's first operator removes quads";
   Small_operator_filter filter; // refuses the default's first choice, which is within the bounds
   filter.max_removed = vd.largest - 1;
