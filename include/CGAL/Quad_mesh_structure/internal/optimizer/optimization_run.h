@@ -13,6 +13,7 @@
 #include <CGAL/Quad_mesh_structure/internal/fidelity_monitor.h>
 #include <CGAL/Quad_mesh_structure/internal/optimizer/base_complex_optimizer.h>
 #include <CGAL/Quad_mesh_structure/internal/optimizer/candidate_check.h>
+#include <CGAL/Quad_mesh_structure/internal/optimizer/erased_policies.h>
 #include <CGAL/Quad_mesh_structure/internal/optimizer/lookahead.h>
 #include <CGAL/Quad_mesh_structure/internal/optimizer/optimizer_settings.h>
 #include <CGAL/Quad_mesh_structure/internal/optimizer/optimizer_state.h>
@@ -52,16 +53,11 @@ void check_and_collect_garbage(CGAL::Surface_mesh<Point>& pm)
     pm.collect_garbage();
 }
 
-// The policies and the visitor a run takes from its named parameters.
+// The stop policy and the visitor a run takes from its named parameters (the score and the
+// filter are held erased).
 template <class NamedParameters>
 struct Run_policies
 {
-  typedef std::decay_t<decltype(CGAL::parameters::choose_parameter(
-    CGAL::parameters::get_parameter(std::declval<const NamedParameters&>(), internal_np::candidate_score),
-    Patch_gain_score()))> Score;
-  typedef std::decay_t<decltype(CGAL::parameters::choose_parameter(
-    CGAL::parameters::get_parameter(std::declval<const NamedParameters&>(), internal_np::acceptance_filter),
-    Fidelity_bounds_filter()))> Filter;
   typedef std::decay_t<decltype(CGAL::parameters::choose_parameter(
     CGAL::parameters::get_parameter(std::declval<const NamedParameters&>(), internal_np::stop_policy),
     No_stop_policy()))> Stop;
@@ -76,10 +72,11 @@ class Optimization_run
   typedef CGAL::Surface_mesh<Point> Mesh;
   typedef Base_complex_optimization_report Report;
   typedef Run_policies<NamedParameters> Policies;
-  typedef typename Policies::Score Score;
-  typedef typename Policies::Filter Filter;
   typedef typename Policies::Visitor Visitor;
-  typedef Base_complex_optimizer<Point, Visitor, Score, Report> Optimizer;
+  // The search's parts see the policies and the visitor through erased_policies.h.
+  typedef Erased_score Score;
+  typedef Erased_filter<Mesh> Filter;
+  typedef Base_complex_optimizer<Point, Round_visitor<Mesh>, Score, Report> Optimizer;
   typedef Stop_rule<typename Policies::Stop, Visitor> Stop;
 
 public:
@@ -92,6 +89,7 @@ public:
       seed_(CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, CGAL::internal_np::random_seed), 0u)),
       visitor_(CGAL::parameters::choose_parameter(
         CGAL::parameters::get_parameter_reference(np, CGAL::internal_np::visitor), default_visitor_)),
+      round_visitor_(visitor_),
       own_(pm, np), input_snapshot_(pm),
       stop_(choose(internal_np::maximum_number_of_operations, (std::numeric_limits<std::size_t>::max)()),
             choose(internal_np::time_limit, std::numeric_limits<double>::infinity()),
@@ -113,9 +111,9 @@ public:
     settings_.minimum_faces = minimum_faces_of(np_, input_faces_);
     settings_.threads = (std::max)(std::size_t(1), std::size_t(choose(internal_np::number_of_threads, 1u)));
     settings_.stop = [this]() { return stop_(stop_state()) != nullptr; };
-    optimizer_.reset(new Optimizer(settings_, choose(internal_np::candidate_score,
-                                                     Patch_gain_score(choose(internal_np::face_loss_weight, 0.0))),
-                                   visitor_, report_));
+    optimizer_.reset(new Optimizer(settings_, Score(choose(internal_np::candidate_score,
+                                                           Patch_gain_score(choose(internal_np::face_loss_weight, 0.0)))),
+                                   round_visitor_, report_));
     smoothing_reference_.reset(new Smoothing_reference<Point>(input_snapshot_, own_.features()));
     // The bounds (on by default): every candidate chosen is executed on a copy of the mesh
     // and smoothed around its path there, and applied only if that copy is still within
@@ -125,7 +123,7 @@ public:
     monitor_.reset(new Fidelity_monitor<Point>(*fidelity_reference_, bounds_, pm_));
     check_.reset(new Candidate_check<Point, Filter>(pm_, *smoothing_reference_, *monitor_, smoothing_, settings_.threads,
                                                     settings_.allow_merges,
-                                                    choose(internal_np::acceptance_filter, Fidelity_bounds_filter()),
+                                                    Filter(choose(internal_np::acceptance_filter, Fidelity_bounds_filter())),
                                                     report_.seconds_smoothing));
   }
 
@@ -356,6 +354,7 @@ private:
   const std::uint32_t seed_;
   Base_complex_optimization_visitor_base default_visitor_;
   Visitor& visitor_;
+  Round_visitor<Mesh> round_visitor_;
   Own_property_maps<Point, NamedParameters> own_;
   const Mesh input_snapshot_;
   Stop stop_;
