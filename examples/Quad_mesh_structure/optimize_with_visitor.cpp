@@ -64,10 +64,9 @@ int main(int argc, char** argv)
   if(input == Example_input::unreadable)
     return 2;
   const bool generated = input == Example_input::generated_cube;
-  const auto valences = QMS::singular_valences(mesh);
-
   // The visitor is passed by reference (std::ref), so its counters can be read afterwards.
   Printing_visitor visitor;
+  const auto valences = QMS::singular_valences(mesh);
   // The generated cube's sheared band cuts its corners, so its straightened output lies a few
   // percent of the diagonal away: the distance bound (default 1 %) is lifted for it.
   const QMS::Base_complex_optimization_report report =
