@@ -16,6 +16,7 @@
 #include <CGAL/Quad_mesh_structure/singular_vertices.h>
 #include <CGAL/Quad_mesh_structure/tangential_smoothing.h>
 #include <CGAL/Quad_mesh_structure/internal/fidelity_monitor.h>
+#include <CGAL/Quad_mesh_structure/internal/optimizer/disjoint_operators.h>
 #include <CGAL/Quad_mesh_structure/internal/patch_count.h>
 
 #include <CGAL/Named_function_parameters.h>
@@ -155,7 +156,6 @@ public:
   typedef typename Mesh::Vertex_index Vertex_index;
   typedef typename Mesh::Halfedge_index Halfedge_index;
   typedef typename Mesh::Edge_index Edge_index;
-  typedef typename Mesh::Face_index Face_index;
   typedef Fidelity_monitor<Point> Monitor;
 
   static auto features(Mesh& m) { return m.template property_map<Edge_index, bool>("e:qms_loop_feature").first; }
@@ -380,14 +380,7 @@ private:
   bool execute_and_smooth(const GP_operator<Mesh>& op, Trial& t)
   {
     t.region.assign(pm_.num_vertices(), 0);
-    for(const auto& s : op.steps)
-      for(Halfedge_index h : {s.halfedge, pm_.opposite(s.halfedge)}) {
-        if(pm_.is_border(h)) continue;
-        for(Vertex_index v : vertices_around_face(h, pm_))
-          for(Face_index f : faces_around_target(pm_.halfedge(v), pm_))
-            if(f != Mesh::null_face())
-              for(Vertex_index w : vertices_around_face(pm_.halfedge(f), pm_)) t.region[std::size_t(w)] = 1;
-      }
+    block_around(pm_, op, t.region);
     grow_vertex_flags(pm_, t.region, 2);
     t.mesh.reset(new Mesh(pm_));
     if(!execute_gp_operator(*t.mesh, op, gp_parameters(*t.mesh))) return false;
