@@ -9,23 +9,21 @@
 
 #include <iostream>
 
-enum class Example_input { generated_cube, file, unreadable };
-
-// Fills `mesh` from argv[1] (printing the reader's message if it cannot) or generates the cube.
+// Fills `mesh` from argv[1], or generates the cube (then `generated` is true); false, with the
+// reader's message printed, if the file cannot be read.
 template <class Mesh>
-Example_input read_example_input(int argc, char** argv, Mesh& mesh)
+bool read_example_input(int argc, char** argv, Mesh& mesh, bool& generated)
 {
   namespace QMS = CGAL::Quad_mesh_structure;
-  if(argc < 2) {
+  generated = argc < 2;
+  if(generated) {
     QMS::make_quad_cube(8, mesh, /*band_shift=*/1);
-    return Example_input::generated_cube;
+    return true;
   }
   const QMS::Mesh_check check = QMS::read_quad_mesh(argv[1], mesh);
-  if(!check) {
+  if(!check)
     std::cerr << argv[1] << ": " << check.message << "\n";
-    return Example_input::unreadable;
-  }
-  return Example_input::file;
+  return bool(check);
 }
 
 #endif

@@ -38,11 +38,9 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 int main(int argc, char** argv)
 {
   Mesh mesh;
-  const Example_input input = read_example_input(argc, argv, mesh);
-  if(input == Example_input::unreadable)
-    return 2;
-  std::cout << (input == Example_input::generated_cube ? "generated: 8-per-side cube, side band glued with a shift of 1"
-                                                       : argv[1]) << "\n";
+  bool generated = false;
+  if(!read_example_input(argc, argv, mesh, generated)) return 2;
+  std::cout << (generated ? "generated: 8-per-side cube, side band glued with a shift of 1" : argv[1]) << "\n";
   const double angle = argc > 2 ? std::atof(argv[2]) : 60.;
 
   // 1. Feature edges as a Surface_mesh property: the optimizer updates it in place (edges

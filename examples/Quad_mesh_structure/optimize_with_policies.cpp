@@ -62,10 +62,8 @@ struct Halved_stop
 int main(int argc, char** argv)
 {
   Mesh mesh;
-  const Example_input input = read_example_input(argc, argv, mesh);
-  if(input == Example_input::unreadable)
-    return 2;
-  const bool generated = input == Example_input::generated_cube;
+  bool generated = false;
+  if(!read_example_input(argc, argv, mesh, generated)) return 2;
   const auto valences = QMS::singular_valences(mesh);
   const std::size_t max_steps = 64;
   // (The generated cube's sheared band cuts its corners: its distance bound is lifted.)

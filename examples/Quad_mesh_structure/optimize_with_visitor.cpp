@@ -60,10 +60,8 @@ struct Printing_visitor : QMS::Base_complex_optimization_visitor_base
 int main(int argc, char** argv)
 {
   Mesh mesh;
-  const Example_input input = read_example_input(argc, argv, mesh);
-  if(input == Example_input::unreadable)
-    return 2;
-  const bool generated = input == Example_input::generated_cube;
+  bool generated = false;
+  if(!read_example_input(argc, argv, mesh, generated)) return 2;
   // The visitor is passed by reference (std::ref), so its counters can be read afterwards.
   Printing_visitor visitor;
   const auto valences = QMS::singular_valences(mesh);
