@@ -11,58 +11,65 @@
 #include <CGAL/Quad_mesh_structure/q_helices.h>
 
 #include <functional>
+#include <memory>
 
 namespace CGAL {
 namespace Quad_mesh_structure {
 namespace internal {
 
-// A model of BaseComplexOptimizationScore holding the user's (called on the threads).
+// A model of BaseComplexOptimizationScore holding one copy of the user's (called on the threads).
 struct Erased_score
 {
-  std::function<double(const Base_complex_optimization_candidate&)> rank;
-  std::function<bool(const Base_complex_optimization_candidate&)> improving;
-
   template <class Score>
   explicit Erased_score(const Score& s)
-    : rank([s](const Base_complex_optimization_candidate& c) { return double(s(c)); }),
-      improving([s](const Base_complex_optimization_candidate& c) { return bool(s.is_improving(c)); }) {}
-  double operator()(const Base_complex_optimization_candidate& c) const { return rank(c); }
-  bool is_improving(const Base_complex_optimization_candidate& c) const { return improving(c); }
+  {
+    auto copy = std::make_shared<const Score>(s);
+    rank_ = [copy](const Base_complex_optimization_candidate& c) { return double((*copy)(c)); };
+    improving_ = [copy](const Base_complex_optimization_candidate& c) { return bool(copy->is_improving(c)); };
+  }
+  double operator()(const Base_complex_optimization_candidate& c) const { return rank_(c); }
+  bool is_improving(const Base_complex_optimization_candidate& c) const { return improving_(c); }
+
+private:
+  std::function<double(const Base_complex_optimization_candidate&)> rank_;
+  std::function<bool(const Base_complex_optimization_candidate&)> improving_;
 };
 
 // A model of BaseComplexOptimizationFilter holding the user's (called on the calling thread).
 template <class Mesh>
 struct Erased_filter
 {
-  std::function<bool(const Base_complex_optimization_check<Mesh>&)> accept;
-
   template <class Filter>
   explicit Erased_filter(const Filter& f)
-    : accept([f](const Base_complex_optimization_check<Mesh>& c) { return bool(f(c)); }) {}
-  bool operator()(const Base_complex_optimization_check<Mesh>& c) const { return accept(c); }
+    : accept_([f](const Base_complex_optimization_check<Mesh>& c) { return bool(f(c)); }) {}
+  bool operator()(const Base_complex_optimization_check<Mesh>& c) const { return accept_(c); }
+
+private:
+  std::function<bool(const Base_complex_optimization_check<Mesh>&)> accept_;
 };
 
 // The callbacks of the user's visitor that the optimizer's round makes.
 template <class Mesh>
 struct Round_visitor
 {
-  std::function<void(const Q_helix_detection_result<Mesh>&)> helices_detected;
-  std::function<void(const Q_helix<Mesh>&)> helix_selected;
-  std::function<void(const GP_operator<Mesh>&, const Base_complex_optimization_candidate&)> operator_rejected;
-
   template <class Visitor>
   explicit Round_visitor(Visitor& v)
-    : helices_detected([&v](const Q_helix_detection_result<Mesh>& d) { v.on_helices_detected(d); }),
-      helix_selected([&v](const Q_helix<Mesh>& h) { v.on_helix_selected(h); }),
-      operator_rejected([&v](const GP_operator<Mesh>& o, const Base_complex_optimization_candidate& c) {
+    : helices_detected_([&v](const Q_helix_detection_result<Mesh>& d) { v.on_helices_detected(d); }),
+      helix_selected_([&v](const Q_helix<Mesh>& h) { v.on_helix_selected(h); }),
+      operator_rejected_([&v](const GP_operator<Mesh>& o, const Base_complex_optimization_candidate& c) {
         v.on_operator_rejected(o, c);
       }) {}
-  void on_helices_detected(const Q_helix_detection_result<Mesh>& d) { helices_detected(d); }
-  void on_helix_selected(const Q_helix<Mesh>& h) { helix_selected(h); }
+  void on_helices_detected(const Q_helix_detection_result<Mesh>& d) { helices_detected_(d); }
+  void on_helix_selected(const Q_helix<Mesh>& h) { helix_selected_(h); }
   void on_operator_rejected(const GP_operator<Mesh>& o, const Base_complex_optimization_candidate& c)
   {
-    operator_rejected(o, c);
+    operator_rejected_(o, c);
   }
+
+private:
+  std::function<void(const Q_helix_detection_result<Mesh>&)> helices_detected_;
+  std::function<void(const Q_helix<Mesh>&)> helix_selected_;
+  std::function<void(const GP_operator<Mesh>&, const Base_complex_optimization_candidate&)> operator_rejected_;
 };
 
 } // namespace internal
